@@ -1,0 +1,28 @@
+# Set-up is part of every target: a local .venv is created or reused, and the package installed in it.
+PYTHON ?= python3.11
+VENV ?= .venv
+BIN := $(VENV)/bin
+STAMP := $(VENV)/.installed
+
+.PHONY: demo test lint bench clean
+
+$(STAMP): pyproject.toml
+	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV) || python3 -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet --upgrade pip
+	$(BIN)/python -m pip install --quiet -e '.[dev,video]'
+	touch $(STAMP)
+
+demo: $(STAMP)
+	$(BIN)/aci demo
+
+test: $(STAMP)
+	$(BIN)/python -m pytest -q
+
+lint: $(STAMP)
+	$(BIN)/ruff check aci_cli tests
+
+bench: $(STAMP)
+	$(BIN)/aci bench wbc
+
+clean:
+	rm -rf $(VENV) results/*

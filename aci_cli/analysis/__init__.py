@@ -1,0 +1,1 @@
+"""Analysis: metrics, statistics and plots of runs."""

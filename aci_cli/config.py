@@ -1,0 +1,354 @@
+"""Scenario models (pydantic) and the loader: YAML file + configs/defaults.yaml + ``--set`` overrides.
+
+Every key is checked: unknown keys, wrong types and out-of-range values raise
+:class:`ScenarioError`, which names the file, the dotted key path and the reason.
+"""
+
+from __future__ import annotations
+
+import copy
+import math
+from pathlib import Path
+from typing import Annotated, Any, Literal
+
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
+
+DEFAULTS_PATH = Path(__file__).resolve().parents[1] / "configs" / "defaults.yaml"
+
+PositiveFloat = Annotated[float, Field(gt=0.0)]
+NonNegativeFloat = Annotated[float, Field(ge=0.0)]
+Vec3 = tuple[float, float, float]
+PositiveVec3 = tuple[PositiveFloat, PositiveFloat, PositiveFloat]
+
+
+class ScenarioError(ValueError):
+    """Bad input: which file, which key path, and why."""
+
+    def __init__(self, file: str | Path, key: str, reason: str):
+        self.file, self.key, self.reason = str(file), key, reason
+        where = f"{self.file}: {key}" if key else self.file
+        super().__init__(f"{where}: {reason}")
+
+
+class Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+# --- objects -------------------------------------------------------------------------------------
+
+
+class RigidRod(Strict):
+    """An aluminium profile rigidly grasped at both ends: transmits every wrench."""
+
+    kind: Literal["rigid_rod"]
+    length_m: PositiveFloat = 1.0
+    mass_kg: PositiveFloat = 1.5
+    section_m: PositiveFloat = 0.04
+
+    @property
+    def grasp_distance_m(self) -> float:
+        return self.length_m
+
+
+class Rope(Strict):
+    """A chain of links: no force while slack, pulls when taut, never pushes."""
+
+    kind: Literal["rope"]
+    length_m: PositiveFloat = 1.3
+    mass_kg: PositiveFloat = 0.3
+    slack_m: NonNegativeFloat = 0.3
+    links: Annotated[int, Field(ge=20)] = 24
+    radius_m: PositiveFloat = 0.006
+
+    @property
+    def grasp_distance_m(self) -> float:
+        return self.length_m - self.slack_m
+
+    @model_validator(mode="after")
+    def _slack_shorter_than_rope(self) -> Rope:
+        if self.slack_m >= self.length_m:
+            raise ValueError(f"slack_m ({self.slack_m}) must be smaller than length_m ({self.length_m})")
+        return self
+
+
+ObjectConfig = Annotated[RigidRod | Rope, Field(discriminator="kind")]
+
+
+# --- controller ----------------------------------------------------------------------------------
+
+
+class AdmittanceGains(Strict):
+    mass: PositiveVec3
+    damping: PositiveVec3
+
+
+class TranslationGains(Strict):
+    window_s: PositiveFloat
+    epsilon: PositiveFloat
+    rest_displacement_m: NonNegativeFloat
+
+
+class WBCGains(Strict):
+    K: tuple[NonNegativeFloat, NonNegativeFloat, NonNegativeFloat, NonNegativeFloat, NonNegativeFloat,
+             NonNegativeFloat]
+    W1: tuple[PositiveFloat, PositiveFloat, PositiveFloat, PositiveFloat, PositiveFloat, PositiveFloat]
+    W2: PositiveFloat
+    W3_base: NonNegativeFloat
+    W3_arm: NonNegativeFloat
+    posture_gain: NonNegativeFloat
+    damping_min: PositiveFloat
+    damping_max: PositiveFloat
+    manipulability_threshold: PositiveFloat
+    q_def_arm: tuple[float, float, float, float, float, float]
+
+    @model_validator(mode="after")
+    def _damping_range(self) -> WBCGains:
+        if self.damping_max < self.damping_min:
+            raise ValueError(f"damping_max ({self.damping_max}) must be >= damping_min ({self.damping_min})")
+        return self
+
+
+class ControllerConfig(Strict):
+    kind: Literal["aci", "admittance", "teleop"]
+    admittance: AdmittanceGains
+    translation: TranslationGains
+    wbc: WBCGains
+
+
+# --- the partner ---------------------------------------------------------------------------------
+
+
+class ArmImpedance(Strict):
+    stiffness_n_m: PositiveFloat
+    damping_n_s_m: NonNegativeFloat
+    max_force_n: PositiveFloat
+    rot_stiffness_nm_rad: PositiveFloat
+    rot_damping_nms_rad: NonNegativeFloat
+    max_torque_nm: PositiveFloat
+
+
+class Segment(Strict):
+    """One sub-movement of the partner's torso and hand: a straight displacement at a speed."""
+
+    name: str
+    direction: Vec3
+    distance_m: PositiveFloat
+    speed_mps: PositiveFloat | None = None
+    duration_s: PositiveFloat | None = None
+    pause_s: NonNegativeFloat = 0.5
+    interval: int | None = None
+
+    @field_validator("direction")
+    @classmethod
+    def _unit(cls, v: Vec3) -> Vec3:
+        n = math.sqrt(sum(c * c for c in v))
+        if n < 1e-9:
+            raise ValueError("direction must not be the zero vector")
+        return (v[0] / n, v[1] / n, v[2] / n)
+
+    @model_validator(mode="after")
+    def _one_pace(self) -> Segment:
+        if (self.speed_mps is None) == (self.duration_s is None):
+            raise ValueError("give exactly one of speed_mps or duration_s")
+        return self
+
+    @property
+    def speed(self) -> float:
+        return self.speed_mps if self.speed_mps is not None else self.distance_m / self.duration_s
+
+
+class ScriptedMotion(Strict):
+    kind: Literal["scripted"]
+    start_pause_s: NonNegativeFloat = 0.5
+    segments: Annotated[list[Segment], Field(min_length=1)]
+
+
+class RecordedMotion(Strict):
+    """A CSV of t, torso_x, torso_y, torso_z, torso_yaw, hand_x, hand_y, hand_z, hand_yaw (world, SI)."""
+
+    kind: Literal["recorded"]
+    file: Path
+
+
+MotionConfig = Annotated[ScriptedMotion | RecordedMotion, Field(discriminator="kind")]
+
+
+class HumanConfig(Strict):
+    hand_mass_kg: PositiveFloat
+    arm: ArmImpedance
+    hand_lag_tolerance_m: PositiveFloat
+    object_lag_tolerance_m: PositiveFloat
+    torso_to_hand_m: Vec3
+    motion: MotionConfig
+
+
+# --- sensing, safety, simulation -----------------------------------------------------------------
+
+
+class FTSensorConfig(Strict):
+    cutoff_hz: PositiveFloat
+    noise_n: NonNegativeFloat
+
+
+class MoCapConfig(Strict):
+    rate_hz: PositiveFloat
+    latency_s: NonNegativeFloat
+    position_noise_m: NonNegativeFloat
+    velocity_noise_mps: NonNegativeFloat
+    yaw_noise_rad: NonNegativeFloat
+
+
+class SensorsConfig(Strict):
+    ft: FTSensorConfig
+    mocap: MoCapConfig
+
+
+class SafetyConfig(Strict):
+    base_speed_mps: PositiveFloat
+    base_yaw_rate_rad_s: PositiveFloat
+    max_wrist_force_n: PositiveFloat
+
+
+class SimConfig(Strict):
+    seed: int
+    duration_s: PositiveFloat
+    physics_hz: PositiveFloat
+    control_hz: PositiveFloat
+    settle_s: NonNegativeFloat
+
+    @model_validator(mode="after")
+    def _integer_substeps(self) -> SimConfig:
+        ratio = self.physics_hz / self.control_hz
+        if ratio < 1 or abs(ratio - round(ratio)) > 1e-9:
+            raise ValueError(
+                f"physics_hz ({self.physics_hz}) must be an integer multiple of control_hz ({self.control_hz})"
+            )
+        return self
+
+    @property
+    def substeps(self) -> int:
+        return round(self.physics_hz / self.control_hz)
+
+
+class Scenario(Strict):
+    name: str
+    object: ObjectConfig
+    controller: ControllerConfig
+    human: HumanConfig
+    sensors: SensorsConfig
+    safety: SafetyConfig
+    sim: SimConfig
+
+
+# --- loading -------------------------------------------------------------------------------------
+
+
+def _read_yaml(path: Path) -> dict[str, Any]:
+    if not path.is_file():
+        raise ScenarioError(path, "", "file not found")
+    try:
+        data = yaml.safe_load(path.read_text())
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        where = f"line {mark.line + 1}, column {mark.column + 1}: " if mark else ""
+        raise ScenarioError(path, "", f"malformed YAML: {where}{getattr(exc, 'problem', exc)}") from None
+    if data is None:
+        return {}
+    if not isinstance(data, dict):
+        raise ScenarioError(path, "", f"the top level must be a mapping of keys, got {type(data).__name__}")
+    return data
+
+
+def deep_merge(base: dict[str, Any], override: dict[str, Any]) -> dict[str, Any]:
+    """``override`` over ``base``, recursively for mappings; lists and scalars are replaced."""
+    out = copy.deepcopy(base)
+    for key, value in override.items():
+        if isinstance(value, dict) and isinstance(out.get(key), dict):
+            out[key] = deep_merge(out[key], value)
+        else:
+            out[key] = copy.deepcopy(value)
+    return out
+
+
+def apply_override(data: dict[str, Any], assignment: str, source: str = "--set") -> None:
+    """Apply ``KEY.PATH=VALUE`` in place; VALUE is parsed as YAML (``[40,40,40]``, ``true``, ``1.2``)."""
+    if "=" not in assignment:
+        raise ScenarioError(source, assignment, "expected KEY=VALUE, for example object.length_m=1.2")
+    key, raw = assignment.split("=", 1)
+    key = key.strip()
+    if not key or any(not part for part in key.split(".")):
+        raise ScenarioError(source, key, "empty key path")
+    try:
+        value = yaml.safe_load(raw)
+    except yaml.YAMLError as exc:
+        raise ScenarioError(source, key, f"value {raw!r} is not valid YAML: {exc}") from None
+    node: Any = data
+    parts = key.split(".")
+    for i, part in enumerate(parts):
+        last = i == len(parts) - 1
+        if isinstance(node, list):
+            if not part.isdigit() or int(part) >= len(node):
+                raise ScenarioError(source, key, f"{part!r} is not an index of a list of {len(node)}")
+            if last:
+                node[int(part)] = value
+            else:
+                node = node[int(part)]
+        elif isinstance(node, dict):
+            if last:
+                node[part] = value
+            else:
+                node = node.setdefault(part, {})
+        else:
+            raise ScenarioError(source, key, f"{'.'.join(parts[:i])} is a value, not a mapping")
+
+
+def _error_path(loc: tuple[Any, ...]) -> str:
+    # Pydantic puts the discriminator tag into loc (object.rigid_rod.length_m); drop it.
+    parts = [str(p) for p in loc if p not in ("rigid_rod", "rope", "scripted", "recorded")]
+    return ".".join(parts)
+
+
+def validate(data: dict[str, Any], source: str | Path) -> Scenario:
+    try:
+        return Scenario.model_validate(data)
+    except ValidationError as exc:
+        first = exc.errors()[0]
+        key = _error_path(first["loc"])
+        reason = first["msg"]
+        if first["type"] == "extra_forbidden":
+            reason = "unknown key"
+        elif first["type"] == "missing":
+            reason = "required key is missing"
+        elif "input" in first and first["type"] not in ("value_error",):
+            reason = f"{reason} (got {first['input']!r})"
+        more = len(exc.errors()) - 1
+        if more:
+            reason += f" (and {more} more error{'s' if more > 1 else ''})"
+        raise ScenarioError(source, key, reason) from None
+
+
+def resolve_dict(path: str | Path, overrides: list[str] | tuple[str, ...] = ()) -> dict[str, Any]:
+    """The merged dict (defaults < file < overrides), before validation."""
+    path = Path(path)
+    data = deep_merge(_read_yaml(DEFAULTS_PATH), _read_yaml(path))
+    for assignment in overrides:
+        apply_override(data, assignment)
+    motion = data.get("human", {}).get("motion", {})
+    if isinstance(motion, dict) and motion.get("kind") == "recorded" and isinstance(motion.get("file"), str):
+        file = Path(motion["file"])
+        motion["file"] = str(file if file.is_absolute() else (path.parent / file).resolve())
+    return data
+
+
+def load(path: str | Path, overrides: list[str] | tuple[str, ...] = ()) -> Scenario:
+    """Load and validate a scenario file with ``--set`` style overrides."""
+    scenario = validate(resolve_dict(path, overrides), path)
+    if isinstance(scenario.human.motion, RecordedMotion) and not scenario.human.motion.file.is_file():
+        raise ScenarioError(path, "human.motion.file", f"recorded motion file {scenario.human.motion.file} not found")
+    return scenario
+
+
+def dump(scenario: Scenario) -> dict[str, Any]:
+    """A plain, YAML-ready dict of the resolved scenario."""
+    return scenario.model_dump(mode="json")

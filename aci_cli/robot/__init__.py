@@ -1,0 +1,1 @@
+"""The Kairos robot description and its loaders (pinocchio, MuJoCo, PyBullet)."""

@@ -1,0 +1,1 @@
+"""Simulation: PyBullet world, objects, simulated partner, sensors, run loop."""

@@ -1,0 +1,54 @@
+# Defaults merged under every scenario: the paper's gains (Section VI.C) and the simulation's
+# partner, sensor and safety models. A scenario overrides any key; `aci run --set` overrides both.
+controller:
+  kind: aci
+  admittance:            # Eq. 3, V_adm(s) = F_H(s) / (M_adm s + D_adm)
+    mass: [6.0, 6.0, 6.0]
+    damping: [30.0, 30.0, 30.0]
+  translation:           # Eqs. 4-5
+    window_s: 0.25       # W_l
+    epsilon: 1.0e-6      # epsilon of Eq. 4 [m]
+    rest_displacement_m: 0.005  # below this hand displacement over W_l the partner is still: alpha = 0
+  wbc:                   # Eqs. 1-2
+    K: [1.0, 1.0, 1.0, 0.1, 0.1, 0.1]
+    W1: [1000.0, 1000.0, 1000.0, 500.0, 500.0, 500.0]   # 100 diag(10,10,10,5,5,5)
+    W2: 3.0              # W2 = 3 I
+    W3_base: 0.0         # W3 = diag(0_base, 1_arm): the base follows the arm
+    W3_arm: 1.0
+    posture_gain: 2.0    # [1/s] qdot_2 = posture_gain W3 (q_def - q), the negative gradient of Eq. 2 / 2
+    damping_min: 0.05    # k far from singularities
+    damping_max: 1.0     # k at zero manipulability
+    manipulability_threshold: 0.02   # k rises below this arm manipulability index
+    q_def_arm: [2.796, -1.185, 1.755, -0.570, 1.225, -1.571]
+human:
+  hand_mass_kg: 1.0
+  arm:
+    stiffness_n_m: 400.0
+    damping_n_s_m: 40.0
+    max_force_n: 60.0
+    rot_stiffness_nm_rad: 15.0
+    rot_damping_nms_rad: 1.5
+    max_torque_nm: 6.0
+  hand_lag_tolerance_m: 0.05      # the script waits while the hand is this far behind its intended pose
+  object_lag_tolerance_m: 0.10    # ... or the robot's end of the object this far out of line
+  torso_to_hand_m: [0.45, -0.20, -0.35]   # hand in the torso frame (x forward, y left, z up)
+sensors:
+  ft:
+    cutoff_hz: 15.0
+    noise_n: 0.2
+  mocap:
+    rate_hz: 60.0
+    latency_s: 0.02
+    position_noise_m: 0.0005
+    velocity_noise_mps: 0.005
+    yaw_noise_rad: 0.002
+safety:
+  base_speed_mps: 1.0
+  base_yaw_rate_rad_s: 1.0
+  max_wrist_force_n: 250.0
+sim:
+  seed: 0
+  duration_s: 60.0
+  physics_hz: 1000.0
+  control_hz: 500.0
+  settle_s: 0.5
