@@ -13,12 +13,17 @@ from typing import Annotated, Any, Literal
 
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
+from pydantic import Strict as StrictInput
 
 DEFAULTS_PATH = Path(__file__).resolve().parents[1] / "configs" / "defaults.yaml"
 
-PositiveFloat = Annotated[float, Field(gt=0.0)]
-NonNegativeFloat = Annotated[float, Field(ge=0.0)]
-Vec3 = tuple[float, float, float]
+# Numbers are strict: an int is accepted where a float is expected, but a bool (`true`) or a
+# quoted string ("1.2") is a wrong type, not silently 1.0 / 1.2.
+Number = Annotated[float, StrictInput()]
+Integer = Annotated[int, StrictInput()]
+PositiveFloat = Annotated[float, StrictInput(), Field(gt=0.0)]
+NonNegativeFloat = Annotated[float, StrictInput(), Field(ge=0.0)]
+Vec3 = tuple[Number, Number, Number]
 PositiveVec3 = tuple[PositiveFloat, PositiveFloat, PositiveFloat]
 
 
@@ -58,7 +63,7 @@ class Rope(Strict):
     length_m: PositiveFloat = 1.3
     mass_kg: PositiveFloat = 0.3
     slack_m: NonNegativeFloat = 0.3
-    links: Annotated[int, Field(ge=20)] = 24
+    links: Annotated[int, StrictInput(), Field(ge=20)] = 24
     radius_m: PositiveFloat = 0.006
 
     @property
@@ -100,7 +105,7 @@ class WBCGains(Strict):
     damping_min: PositiveFloat
     damping_max: PositiveFloat
     manipulability_threshold: PositiveFloat
-    q_def_arm: tuple[float, float, float, float, float, float]
+    q_def_arm: tuple[Number, Number, Number, Number, Number, Number]
 
     @model_validator(mode="after")
     def _damping_range(self) -> WBCGains:
@@ -137,7 +142,7 @@ class Segment(Strict):
     speed_mps: PositiveFloat | None = None
     duration_s: PositiveFloat | None = None
     pause_s: NonNegativeFloat = 0.5
-    interval: int | None = None
+    interval: Integer | None = None
 
     @field_validator("direction")
     @classmethod
@@ -211,7 +216,7 @@ class SafetyConfig(Strict):
 
 
 class SimConfig(Strict):
-    seed: int
+    seed: Integer
     duration_s: PositiveFloat
     physics_hz: PositiveFloat
     control_hz: PositiveFloat
@@ -222,7 +227,8 @@ class SimConfig(Strict):
         ratio = self.physics_hz / self.control_hz
         if ratio < 1 or abs(ratio - round(ratio)) > 1e-9:
             raise ValueError(
-                f"physics_hz ({self.physics_hz}) must be an integer multiple of control_hz ({self.control_hz})"
+                f"physics_hz ({self.physics_hz}) must be an integer multiple of "
+                f"control_hz ({self.control_hz})"
             )
         return self
 
@@ -244,11 +250,40 @@ class Scenario(Strict):
 # --- loading -------------------------------------------------------------------------------------
 
 
+class _UniqueKeyLoader(yaml.SafeLoader):
+    """SafeLoader that rejects a key given twice in one mapping (YAML would silently keep the last)."""
+
+    def construct_mapping(self, node: yaml.MappingNode, deep: bool = False) -> dict[Any, Any]:
+        seen: set[Any] = set()
+        for key_node, _ in node.value:
+            key = self.construct_object(key_node, deep=deep)
+            if not isinstance(key, str | int | float | bool):
+                continue
+            if key in seen:
+                mark = key_node.start_mark
+                raise yaml.constructor.ConstructorError(None, None, f"duplicate key {key!r}", mark)
+            seen.add(key)
+        return super().construct_mapping(node, deep=deep)
+
+
+_UniqueKeyLoader.add_constructor(
+    yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _UniqueKeyLoader.construct_mapping
+)
+
+# Top-level block that ``aci run`` writes into a run's scenario.yaml (seed, versions, command
+# line). It describes the run, not the scenario, so loading a run's scenario.yaml ignores it.
+META_KEY = "meta"
+
+
 def _read_yaml(path: Path) -> dict[str, Any]:
     if not path.is_file():
-        raise ScenarioError(path, "", "file not found")
+        raise ScenarioError(path, "", "not a file" if path.exists() else "file not found")
     try:
-        data = yaml.safe_load(path.read_text())
+        text = path.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as exc:
+        raise ScenarioError(path, "", f"cannot read the file: {exc}") from None
+    try:
+        data = yaml.load(text, Loader=_UniqueKeyLoader)  # noqa: S506 - a SafeLoader subclass
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         where = f"line {mark.line + 1}, column {mark.column + 1}: " if mark else ""
@@ -318,10 +353,23 @@ def validate(data: dict[str, Any], source: str | Path) -> Scenario:
         reason = first["msg"]
         if first["type"] == "extra_forbidden":
             reason = "unknown key"
+        elif first["type"] == "missing" and first["loc"] and isinstance(first["loc"][-1], int):
+            # a tuple given too few values: pydantic reports the first missing position
+            key = _error_path(first["loc"][:-1])
+            reason = f"too few values (item {first['loc'][-1]} is missing)"
         elif first["type"] == "missing":
             reason = "required key is missing"
-        elif "input" in first and first["type"] not in ("value_error",):
-            reason = f"{reason} (got {first['input']!r})"
+        elif first["type"] == "union_tag_invalid":
+            ctx = first.get("ctx", {})
+            key = ".".join(filter(None, (key, ctx.get("discriminator", "kind").strip("'"))))
+            reason = f"unknown kind {ctx.get('tag')!r}, expected one of {ctx.get('expected_tags')}"
+        elif first["type"] == "model_type":
+            reason = f"expected a mapping of keys (got {first['input']!r:.80})"
+        elif first["type"] == "value_error":
+            reason = reason.removeprefix("Value error, ")
+        elif "input" in first:
+            got = repr(first["input"])
+            reason = f"{reason} (got {got if len(got) <= 80 else got[:77] + '...'})"
         more = len(exc.errors()) - 1
         if more:
             reason += f" (and {more} more error{'s' if more > 1 else ''})"
@@ -331,10 +379,14 @@ def validate(data: dict[str, Any], source: str | Path) -> Scenario:
 def resolve_dict(path: str | Path, overrides: list[str] | tuple[str, ...] = ()) -> dict[str, Any]:
     """The merged dict (defaults < file < overrides), before validation."""
     path = Path(path)
-    data = deep_merge(_read_yaml(DEFAULTS_PATH), _read_yaml(path))
+    own = _read_yaml(path)
+    if isinstance(own.get(META_KEY), dict):
+        own.pop(META_KEY)
+    data = deep_merge(_read_yaml(DEFAULTS_PATH), own)
     for assignment in overrides:
         apply_override(data, assignment)
-    motion = data.get("human", {}).get("motion", {})
+    human = data.get("human")
+    motion = human.get("motion") if isinstance(human, dict) else None
     if isinstance(motion, dict) and motion.get("kind") == "recorded" and isinstance(motion.get("file"), str):
         file = Path(motion["file"])
         motion["file"] = str(file if file.is_absolute() else (path.parent / file).resolve())
@@ -343,9 +395,18 @@ def resolve_dict(path: str | Path, overrides: list[str] | tuple[str, ...] = ()) 
 
 def load(path: str | Path, overrides: list[str] | tuple[str, ...] = ()) -> Scenario:
     """Load and validate a scenario file with ``--set`` style overrides."""
-    scenario = validate(resolve_dict(path, overrides), path)
+    try:
+        scenario = validate(resolve_dict(path, overrides), path)
+    except ScenarioError as exc:
+        # Say so when the offending value came from the command line rather than the file.
+        for assignment in reversed(overrides):
+            key = assignment.split("=", 1)[0].strip()
+            if exc.key and (exc.key == key or exc.key.startswith(key + ".")):
+                raise ScenarioError(exc.file, exc.key, f"{exc.reason} (from --set {assignment})") from None
+        raise
     if isinstance(scenario.human.motion, RecordedMotion) and not scenario.human.motion.file.is_file():
-        raise ScenarioError(path, "human.motion.file", f"recorded motion file {scenario.human.motion.file} not found")
+        missing = scenario.human.motion.file
+        raise ScenarioError(path, "human.motion.file", f"recorded motion file {missing} not found")
     return scenario
 
 
