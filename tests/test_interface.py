@@ -1,0 +1,122 @@
+"""Tests for aci_cli.control.interface (the ACI chain of Fig. 2, translation only)."""
+
+from __future__ import annotations
+
+import ast
+import dataclasses
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+import aci_cli.control
+from aci_cli.config import DEFAULTS_PATH, ControllerConfig
+from aci_cli.control.admittance import Admittance
+from aci_cli.control.interface import CollaborativeInterface, InterfaceOutput
+from aci_cli.control.reference import ReferenceGenerator
+from aci_cli.control.translation import ObjectTranslation
+
+DT = 0.002
+P0 = np.array([0.8, 0.0, 1.0])
+X = np.array([1.0, 0.0, 0.0])
+
+
+def controller(kind: str = "aci") -> ControllerConfig:
+    data = yaml.safe_load(DEFAULTS_PATH.read_text())["controller"]
+    return ControllerConfig.model_validate({**data, "kind": kind})
+
+
+def test_chains_admittance_translation_and_reference():
+    cfg = controller("aci")
+    aci = CollaborativeInterface(cfg, DT, P0, np.eye(3))
+    adm = Admittance(cfg.admittance, DT)
+    trans = ObjectTranslation(cfg.translation, DT, "aci")
+    ref = ReferenceGenerator(P0, np.eye(3), DT)
+    rng = np.random.default_rng(0)
+    for _ in range(300):
+        f, v_h = 10.0 * rng.standard_normal(3), 0.3 * X + 0.05 * rng.standard_normal(3)
+        out = aci.step(f, v_h)
+        v_adm = adm.step(f)
+        v_trans, alpha = trans.step(v_adm, v_h)
+        x_d_pos, x_d_rot, xdot_d = ref.step(v_trans)
+        assert out.alpha == alpha and out.zeta == 0.0
+        np.testing.assert_array_equal(out.v_adm, v_adm)
+        np.testing.assert_array_equal(out.v_trans, v_trans)
+        np.testing.assert_array_equal(out.x_d_pos, x_d_pos)
+        np.testing.assert_array_equal(out.x_d_rot, x_d_rot)
+        np.testing.assert_array_equal(out.xdot_d, xdot_d)
+
+
+def test_slack_object_aci_follows_the_hand():
+    aci = CollaborativeInterface(controller("aci"), DT, P0, np.eye(3))
+    for _ in range(500):  # 1 s at 0.3 m/s, no force through the object
+        out = aci.step(np.zeros(3), 0.3 * X)
+    assert out.alpha > 0.999
+    np.testing.assert_allclose(out.xdot_d, [0.3, 0, 0, 0, 0, 0], atol=1e-3)
+    assert out.x_d_pos[0] - P0[0] == pytest.approx(0.3, abs=0.01)  # minus the few steps below 5 mm
+
+
+def test_admittance_kind_ignores_the_hand():
+    aci = CollaborativeInterface(controller("admittance"), DT, P0, np.eye(3))
+    out = aci.step(np.zeros(3), 0.3 * X)
+    assert out.alpha == 0.0
+    np.testing.assert_array_equal(out.v_trans, np.zeros(3))
+
+
+def test_teleop_kind_mirrors_the_hand_and_still_logs_v_adm():
+    aci = CollaborativeInterface(controller("teleop"), DT, P0, np.eye(3))
+    out = aci.step([30.0, 0.0, 0.0], 0.3 * X)
+    assert out.alpha == 1.0
+    np.testing.assert_array_equal(out.v_trans, 0.3 * X)
+    assert out.v_adm[0] > 0.0
+
+
+def test_output_is_frozen_and_read_only():
+    out = CollaborativeInterface(controller(), DT, P0, np.eye(3)).step(np.zeros(3), np.zeros(3))
+    assert isinstance(out, InterfaceOutput)
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        out.alpha = 0.5  # type: ignore[misc]
+    with pytest.raises(ValueError, match="read-only"):
+        out.x_d_pos[0] = 0.0
+
+
+def test_reset_returns_every_unit_to_rest():
+    aci = CollaborativeInterface(controller(), DT, P0, np.eye(3))
+    for _ in range(200):
+        aci.step([20.0, 0.0, 0.0], 0.3 * X)
+    aci.reset(np.zeros(3), np.eye(3))
+    out = aci.step(np.zeros(3), np.zeros(3))
+    np.testing.assert_array_equal(out.x_d_pos, np.zeros(3))
+    np.testing.assert_array_equal(out.v_adm, np.zeros(3))
+    assert out.alpha == 0.0
+
+
+def _imported_modules(path: Path, package: str) -> list[str]:
+    """Absolute names of everything ``path`` (a module of ``package``) imports, relative imports resolved."""
+    names = []
+    for node in ast.walk(ast.parse(path.read_text(), filename=str(path))):
+        if isinstance(node, ast.Import):
+            names += [a.name for a in node.names]
+        elif isinstance(node, ast.ImportFrom):
+            parts = package.split(".")
+            base = parts[: len(parts) - node.level + 1] if node.level else []
+            module = ".".join(base + ([node.module] if node.module else []))
+            names += [module] + [f"{module}.{a.name}" for a in node.names]
+    return names
+
+
+def test_no_control_module_imports_the_simulator():
+    """The architectural rule of DESIGN.md, checked statically for every module under aci_cli/control."""
+    root = Path(aci_cli.control.__file__).parent
+    for path in sorted(root.rglob("*.py")):
+        package = ".".join(["aci_cli", "control", *path.relative_to(root).parent.parts])
+        for name in _imported_modules(path, package):
+            assert not name.startswith(("pybullet", "aci_cli.sim")), f"{path.name} imports {name}"
+
+
+def test_the_import_check_resolves_relative_imports(tmp_path):
+    probe = tmp_path / "probe.py"
+    probe.write_text("from ..sim.result import RunResult\nfrom .. import sim\nimport pybullet as p\n")
+    names = _imported_modules(probe, "aci_cli.control")
+    assert "aci_cli.sim.result" in names and "aci_cli.sim" in names and "pybullet" in names
