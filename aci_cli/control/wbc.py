@@ -1,0 +1,338 @@
+"""Whole-body controller (Eqs. 1-2): one mink/daqp QP for tool tracking, posture in its null space.
+
+Simulator-free: it takes the joint configuration and a tool reference and returns joint
+velocities, in the joint order of :mod:`aci_cli.robot.kairos` (base x, y, yaw, six UR16e joints).
+"""
+
+from __future__ import annotations
+
+import math
+
+import mink
+import numpy as np
+import pinocchio as pin
+import qpsolvers
+import yaml
+
+from ..config import DEFAULTS_PATH, WBCGains
+from ..robot import kairos
+from .tracking_task import TwistTrackingTask
+
+# The QP's position limit lets a joint cover this fraction of its remaining range per step.
+POSITION_LIMIT_GAIN = 0.95
+# Singular values of J below this (relative to the largest) count as zero in J^+ J.
+NULL_SPACE_RCOND = 1e-9
+
+
+class WBCError(RuntimeError):
+    """The whole-body controller could not produce joint velocities (bad input or infeasible QP)."""
+
+
+def default_wbc_gains() -> WBCGains:
+    """The paper's WBC gains (Section VI.C) from ``configs/defaults.yaml``, ``controller.wbc``."""
+    with open(DEFAULTS_PATH) as f:
+        return WBCGains(**yaml.safe_load(f)["controller"]["wbc"])
+
+
+def manipulability(J_arm: np.ndarray) -> float:
+    r"""Yoshikawa's manipulability index :math:`w = \sqrt{\det(J_a J_a^T)}` of the arm Jacobian.
+
+    For the square 6x6 arm Jacobian this equals :math:`|\det J_a|`, which is what is computed
+    (better conditioned than forming :math:`J_a J_a^T`). It is invariant to the frame the
+    Jacobian is expressed in and to its reference point.
+    """
+    J_arm = np.asarray(J_arm, dtype=float)
+    if J_arm.ndim != 2 or J_arm.shape[0] > J_arm.shape[1]:
+        raise ValueError(f"J_arm must be m x n with m <= n, got shape {J_arm.shape}")
+    if J_arm.shape[0] == J_arm.shape[1]:
+        return float(abs(np.linalg.det(J_arm)))
+    return float(math.sqrt(max(np.linalg.det(J_arm @ J_arm.T), 0.0)))
+
+
+def damping_factor(w: float, damping_min: float, damping_max: float, threshold: float) -> float:
+    r"""The damping factor :math:`k` of Eq. 1 as a function of the manipulability index.
+
+    .. math::
+
+        k(w) = \begin{cases}
+            k_{min} + (k_{max} - k_{min}) (1 - w / w_0)^2 & w < w_0 \\
+            k_{min} & w \geq w_0
+        \end{cases}
+
+    continuous at :math:`w_0` (= ``threshold``), :math:`k(0) = k_{max}`, monotonically
+    non-increasing in :math:`w`.
+    """
+    if not threshold > 0.0:
+        raise ValueError(f"threshold (w0) must be > 0, got {threshold}")
+    if not 0.0 < damping_min <= damping_max:
+        raise ValueError(f"need 0 < damping_min <= damping_max, got {damping_min}, {damping_max}")
+    if w >= threshold:
+        return damping_min
+    r = 1.0 - max(w, 0.0) / threshold
+    return damping_min + (damping_max - damping_min) * r * r
+
+
+def null_space_projector(J: np.ndarray, mu: float = 0.0, rcond: float = NULL_SPACE_RCOND) -> np.ndarray:
+    r"""The projector :math:`N = I - J^+ J` onto the null space of ``J``, optionally damped.
+
+    From the SVD :math:`J = U \Sigma V^T`,
+
+    .. math::
+
+        N = I - \sum_i \frac{\sigma_i^2}{\sigma_i^2 + \mu} v_i v_i^T .
+
+    With :math:`\mu = 0` (singular values at most ``rcond`` times the largest count as zero)
+    this is exactly the orthogonal projector :math:`I - J^+ J`: :math:`J N = 0` and
+    :math:`N^2 = N` to machine precision. With :math:`\mu > 0` it is
+    :math:`I - J^\# J` for the damped pseudo-inverse
+    :math:`J^\# = J^T (J J^T + \mu I)^{-1}`: equal to the exact projector along directions with
+    :math:`\sigma_i^2 \gg \mu`, smooth where :math:`\sigma_i \to 0` (the exact projector's
+    derivative grows like :math:`1/\sigma_{min}` there, which makes a projected posture task
+    chatter at a singularity).
+    """
+    J = np.asarray(J, dtype=float)
+    if mu < 0.0:
+        raise ValueError(f"mu must be >= 0, got {mu}")
+    _, S, Vt = np.linalg.svd(J, full_matrices=False)
+    if mu > 0.0:
+        f = S * S / (S * S + mu)
+    else:
+        f = (S > rcond * S[0]).astype(float) if S.size and S[0] > 0.0 else np.zeros_like(S)
+    N = -(Vt.T * f) @ Vt
+    N.flat[:: J.shape[1] + 1] += 1.0
+    return N
+
+
+def null_space_scale(qdot_1: np.ndarray, d: np.ndarray, lower: np.ndarray, upper: np.ndarray) -> float:
+    r"""The largest :math:`s \in [0, 1]` with ``lower <= qdot_1 + s d <= upper`` element-wise.
+
+    ``qdot_1`` is assumed inside the box (returns 0 if it is not, so nothing is made worse).
+    """
+    s = 1.0
+    for i in range(d.shape[0]):
+        di = d[i]
+        if di > 0.0:
+            s = min(s, (upper[i] - qdot_1[i]) / di)
+        elif di < 0.0:
+            s = min(s, (lower[i] - qdot_1[i]) / di)
+    return max(s, 0.0)
+
+
+class WholeBodyController:
+    r"""Whole-body velocity controller of the Kairos (paper Section III.A, Eqs. 1-2).
+
+    **Primary task (Eq. 1)**: one QP per step, built with mink and solved by daqp,
+
+    .. math::
+
+        \dot q_1 = \arg\min_{\dot q}
+            \| \dot x_d + K (x_d \ominus x) - J \dot q \|^2_{W_1} + \| k \dot q \|^2_{W_2}
+        \quad \text{s.t.} \quad
+        -\dot q_{max} \le \dot q \le \dot q_{max}, \quad
+        \gamma (q_{min} - q) \le dt\, \dot q \le \gamma (q_{max} - q),
+
+    where :math:`J` is the world-aligned 6x9 Jacobian of the tool frame (linear rows, then
+    angular), :math:`x_d \ominus x = [p_d - p, \log_3(R_d R^T)]`, :math:`K`, :math:`W_1`
+    diagonal, :math:`W_2 = w_2 I`, the velocity limits are the URDF's (mink
+    ``VelocityLimit``) and the position limits mink's ``ConfigurationLimit`` with
+    :math:`\gamma` = :data:`POSITION_LIMIT_GAIN`. mink's variable is
+    :math:`\Delta q = dt\,\dot q`, so the QP is Eq. 1 scaled by :math:`dt^2` (same minimiser).
+    The damping factor rises as the arm's manipulability index
+    :math:`w = \sqrt{\det(J_a J_a^T)}` (pinocchio, arm columns of :math:`J` only) falls below
+    :math:`w_0`: :math:`k = k_{min} + (k_{max} - k_{min})(1 - w/w_0)^2` for :math:`w < w_0`,
+    else :math:`k_{min}` (:func:`damping_factor`).
+
+    **Secondary task (Eq. 2)**: the negative gradient of
+    :math:`\tfrac12 \| q_{def} - q \|^2_{W_3}`, times ``posture_gain`` :math:`g`,
+
+    .. math::
+
+        \dot q_2 = g\,W_3 (q_{def} - q), \qquad
+        W_3 = \mathrm{diag}(W_{3,base} \mathbf 1_3, W_{3,arm} \mathbf 1_6), \qquad
+        q_{def} = (q_{base}, q_{def,arm}),
+
+    projected into the null space of the primary task with :math:`N = I - J^+ J` (pinocchio
+    Jacobian, ``LOCAL_WORLD_ALIGNED`` at the tool frame) and scaled by the largest
+    :math:`s \in [0, 1]` for which :math:`\dot q_1 + s N \dot q_2` still satisfies the QP's
+    velocity and position bounds:
+
+    .. math::  \dot q_d = \dot q_1 + s\, N \dot q_2 .
+
+    Near an arm singularity (:math:`k > k_{min}`) :math:`N` is damped like the primary task,
+    :math:`N = I - J^\# J` with :math:`J^\#` the damped pseudo-inverse of the
+    :math:`W_1`-weighted Jacobian, damping :math:`\mu = (k^2 - k_{min}^2) w_2`
+    (:func:`null_space_projector`); for :math:`k = k_{min}` it is exactly :math:`I - J^+ J`.
+    The exact projector turns quickly near a singularity and makes the posture term chatter.
+
+    With :math:`W_{3,base} = 0` the posture pulls the arm back to :math:`q_{def,arm}` while the
+    tool holds its pose, which only the base can provide: the base follows the arm.
+
+    Attributes (of the last :meth:`step`, for logging):
+        manipulability: Arm manipulability index w.
+        damping_factor: Damping factor k.
+        null_space_scale: The scale s applied to the projected secondary task.
+        pose_error: x_d ⊖ x, shape (6,), at the start of the step.
+        qdot_primary: The primary-task solution qdot_1, shape (9,).
+    """
+
+    def __init__(self, gains: WBCGains, dt: float):
+        """Constructor.
+
+        Args:
+            gains: The WBC gains (``controller.wbc`` of a scenario).
+            dt: Control period in [s] (e.g. 1/500), > 0.
+        """
+        if not isinstance(gains, WBCGains):
+            raise TypeError(f"gains must be an aci_cli.config.WBCGains, got {type(gains).__name__}")
+        if not (math.isfinite(dt) and dt > 0.0):
+            raise ValueError(f"dt must be a positive control period in seconds, got {dt!r}")
+        self.gains = gains
+        self.dt = float(dt)
+
+        # pinocchio: the controller's kinematics (pose, J for N and w).
+        self._pin_model = kairos.load_pinocchio()
+        self._pin_data = self._pin_model.createData()
+        if not self._pin_model.existFrame(kairos.TOOL_FRAME):
+            raise RuntimeError(f"frame {kairos.TOOL_FRAME!r} is not in {kairos.URDF_PATH}")
+        self._tool_id = self._pin_model.getFrameId(kairos.TOOL_FRAME)
+
+        # mink: the QP of the primary task.
+        mj_model = kairos.load_mujoco()
+        self._configuration = mink.Configuration(mj_model)
+        self._sqrt_w1 = np.sqrt(np.asarray(gains.W1, dtype=float))
+        self._sqrt_w2 = math.sqrt(gains.W2)
+        self._tracking = TwistTrackingTask(
+            mj_model, kairos.TOOL_FRAME, K=gains.K, cost=self._sqrt_w1, dt=self.dt
+        )
+        self._damping_task = mink.DampingTask(mj_model, cost=gains.damping_min * self._sqrt_w2)
+        self._tasks = [self._tracking, self._damping_task]
+        q_min, q_max, qdot_max = kairos.joint_limits()
+        self._q_min, self._q_max, self._qdot_max = q_min, q_max, qdot_max
+        self._limits = [
+            mink.ConfigurationLimit(mj_model, gain=POSITION_LIMIT_GAIN),
+            mink.VelocityLimit(mj_model, dict(zip(kairos.JOINTS, qdot_max, strict=True))),
+        ]
+
+        # Secondary task constants.
+        n, nb = kairos.N_JOINTS, kairos.N_BASE
+        self._w3 = np.array([gains.W3_base] * nb + [gains.W3_arm] * (n - nb))
+        self._q_def = np.zeros(n)
+        self._q_def[nb:] = gains.q_def_arm
+
+        self.manipulability = float("nan")
+        self.damping_factor = gains.damping_min
+        self.null_space_scale = 0.0
+        self.pose_error = np.zeros(6)
+        self.qdot_primary = np.zeros(n)
+
+    # --- kinematics ------------------------------------------------------------------------------
+
+    @staticmethod
+    def _check_q(q: np.ndarray) -> np.ndarray:
+        q = np.asarray(q, dtype=float)
+        if q.shape != (kairos.N_JOINTS,):
+            raise ValueError(
+                f"q must have shape ({kairos.N_JOINTS},) in order {kairos.JOINTS}, got {q.shape}"
+            )
+        if not np.all(np.isfinite(q)):
+            raise ValueError(f"q contains NaN or inf: {q}")
+        return q
+
+    def tool_pose(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """World pose (position (3,), rotation matrix (3, 3)) of the tool frame at ``q``."""
+        q = self._check_q(q)
+        pin.framesForwardKinematics(self._pin_model, self._pin_data, q)
+        T = self._pin_data.oMf[self._tool_id]
+        return T.translation.copy(), T.rotation.copy()
+
+    def jacobian(self, q: np.ndarray) -> np.ndarray:
+        """World-aligned 6x9 tool Jacobian [linear; angular] at ``q`` (pinocchio, LOCAL_WORLD_ALIGNED)."""
+        q = self._check_q(q)
+        pin.computeJointJacobians(self._pin_model, self._pin_data, q)
+        return pin.getFrameJacobian(
+            self._pin_model, self._pin_data, self._tool_id, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
+        )
+
+    def velocity_bounds(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        r"""The box the QP enforces on :math:`\dot q` at ``q``: velocity and position limits combined.
+
+        :math:`\max(-\dot q_{max}, \gamma (q_{min} - q) / dt) \le \dot q \le
+        \min(\dot q_{max}, \gamma (q_{max} - q) / dt)`.
+        """
+        g = POSITION_LIMIT_GAIN / self.dt
+        lower = np.maximum(-self._qdot_max, g * (self._q_min - q))
+        upper = np.minimum(self._qdot_max, g * (self._q_max - q))
+        return lower, upper
+
+    # --- control ---------------------------------------------------------------------------------
+
+    def primary_problem(
+        self, q: np.ndarray, x_d_pos: np.ndarray, x_d_rot: np.ndarray, xdot_d: np.ndarray
+    ) -> qpsolvers.Problem:
+        r"""The QP of Eq. 1 at ``q`` in mink's variable :math:`\Delta q = dt\,\dot q`.
+
+        Sets :attr:`manipulability`, :attr:`damping_factor` and :attr:`pose_error`. Its
+        objective is :math:`\tfrac12 \Delta q^T H \Delta q + c^T \Delta q` with
+        :math:`H = J^T W_1 J + k^2 W_2`, :math:`c = -dt\,J^T W_1 (\dot x_d + K (x_d \ominus x))`.
+        """
+        q = self._check_q(q)
+        self._tracking.set_reference(x_d_pos, x_d_rot, xdot_d)
+        g = self.gains
+        # pinocchio: the arm's manipulability -> k.
+        J = self.jacobian(q)
+        w = manipulability(J[:, kairos.N_BASE :])
+        k = damping_factor(w, g.damping_min, g.damping_max, g.manipulability_threshold)
+        self.manipulability, self.damping_factor = w, k
+        self._damping_task.cost[:] = k * self._sqrt_w2
+        # mink: tasks and limits at q.
+        configuration = self._configuration
+        configuration.update(q)
+        self.pose_error = self._tracking.pose_error(configuration).copy()
+        return mink.build_ik(configuration, self._tasks, self.dt, damping=0.0, limits=self._limits)
+
+    def step(self, q: np.ndarray, x_d_pos: np.ndarray, x_d_rot: np.ndarray, xdot_d: np.ndarray) -> np.ndarray:
+        """Desired joint velocities for one control period.
+
+        Args:
+            q: Joint configuration, shape (9,), order ``kairos.JOINTS``.
+            x_d_pos: Desired tool position in the world, shape (3,), [m].
+            x_d_rot: Desired tool rotation matrix in the world, shape (3, 3).
+            xdot_d: Desired tool twist [v, omega] in the world frame, shape (6,), [m/s, rad/s].
+
+        Returns:
+            Joint velocities, shape (9,), within the velocity limits and such that
+            ``q + dt * qdot`` stays within the position limits.
+
+        Raises:
+            ValueError: Wrong shapes or non-finite inputs.
+            WBCError: The QP has no solution (e.g. q outside its position limits by more than
+                one step at maximum velocity).
+        """
+        q = self._check_q(q)
+        problem = self.primary_problem(q, x_d_pos, x_d_rot, xdot_d)
+        result = qpsolvers.solve_problem(problem, solver="daqp")
+        if not result.found or result.x is None:
+            raise WBCError(
+                f"primary-task QP (daqp) found no solution at q={q.tolist()}; is q within its "
+                f"position limits [{self._q_min.tolist()}, {self._q_max.tolist()}]?"
+            )
+        lower, upper = self.velocity_bounds(q)
+        # The QP satisfies the bounds up to the solver's tolerance; clip that residue away.
+        qdot_1 = np.clip(result.x / self.dt, lower, upper)
+        self.qdot_primary = qdot_1
+
+        # Secondary task in the null space of the primary one. N from the W1-weighted J (same
+        # null space), damped by the part of k above its floor: exactly I - J^+ J at k = k_min.
+        g = self.gains
+        nb = kairos.N_BASE
+        self._q_def[:nb] = q[:nb]
+        qdot_2 = g.posture_gain * self._w3 * (self._q_def - q)
+        k = self.damping_factor
+        mu = (k * k - g.damping_min**2) * g.W2
+        J = pin.getFrameJacobian(
+            self._pin_model, self._pin_data, self._tool_id, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
+        )
+        d = null_space_projector(self._sqrt_w1[:, None] * J, mu) @ qdot_2
+        s = null_space_scale(qdot_1, d, lower, upper)
+        self.null_space_scale = s
+        return qdot_1 + s * d
