@@ -1,0 +1,207 @@
+"""Metrics of one run (Sec. VI.D and the interval analysis of Sec. VI.E), as a JSON-ready dict."""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+from ..config import Scenario, ScriptedMotion
+from ..sim.result import RunResult
+
+# Columns of RunResult.timeseries the metrics read (a subset of TIMESERIES_COLUMNS).
+REQUIRED_COLUMNS = (
+    "t", "alpha",
+    "v_ee_x", "v_ee_y", "v_ee_z",
+    "f_x", "f_y", "f_z",
+    "hand_vx", "hand_vy", "hand_vz",
+    "robot_marker_x", "robot_marker_y", "robot_marker_z",
+    "human_marker_x", "human_marker_y", "human_marker_z",
+    "human_force_n", "interval", "moving", "controller_ms",
+)
+
+
+def _num(x: Any) -> float | None:
+    """A plain float, or None for missing, NaN and infinite values."""
+    if x is None:
+        return None
+    x = float(x)
+    return x if math.isfinite(x) else None
+
+
+def _mean(x: np.ndarray) -> float | None:
+    return _num(np.nanmean(x)) if x.size and not np.all(np.isnan(x)) else None
+
+
+def _norm(ts: pd.DataFrame, columns: tuple[str, str, str]) -> np.ndarray:
+    return np.linalg.norm(ts.loc[:, list(columns)].to_numpy(dtype=float), axis=1)
+
+
+def _first_event(events: list[dict], kind: str) -> dict | None:
+    found = [e for e in events if e.get("kind") == kind]
+    return min(found, key=lambda e: e["t"]) if found else None
+
+
+def _alignment(ts: pd.DataFrame, t_s: float, t_e: float) -> float | None:
+    r"""D_AM (Sec. VI.D): the time mean over [t_s, t_e] of
+    :math:`\| r_{crm} - r_{chm} - (r_{srm} - r_{shm}) \|`, the start being the first row."""
+    if ts.empty:
+        return None
+    robot = ts.loc[:, ["robot_marker_x", "robot_marker_y", "robot_marker_z"]].to_numpy(dtype=float)
+    human = ts.loc[:, ["human_marker_x", "human_marker_y", "human_marker_z"]].to_numpy(dtype=float)
+    offset = robot - human
+    d = np.linalg.norm(offset - offset[0], axis=1)
+    t = ts["t"].to_numpy(dtype=float)
+    inside = (t >= t_s) & (t <= t_e) & np.isfinite(d)
+    t, d = t[inside], d[inside]
+    if d.size == 0:
+        return None
+    if d.size == 1 or t[-1] <= t[0]:
+        return _num(d.mean())
+    return _num(np.trapezoid(d, t) / (t[-1] - t[0]))  # integral / (t_e - t_s), trapezoidal
+
+
+def _row_stats(rows: pd.DataFrame, max_force_n: float) -> dict[str, float | None]:
+    force = _norm(rows, ("f_x", "f_y", "f_z"))
+    effort = _mean(rows["human_force_n"].to_numpy(dtype=float))
+    return {
+        "alpha_mean": _mean(rows["alpha"].to_numpy(dtype=float)),
+        "mean_force_n": _mean(force),
+        "human_effort_pct": None if effort is None else effort / max_force_n * 100.0,
+    }
+
+
+def _interval_labels(result: RunResult, scenario: Scenario) -> list[int]:
+    """Interval labels in order of first appearance: from the run, else its events, else the script."""
+    starts = [e for e in sorted(result.events, key=lambda e: e["t"]) if e.get("kind") == "segment_start"]
+    sources = [list(result.segment_intervals), [e.get("interval") for e in starts]]
+    if isinstance(scenario.human.motion, ScriptedMotion):
+        sources.append([s.interval for s in scenario.human.motion.segments])
+    for labels in sources:
+        found = [int(x) for x in labels if x is not None]
+        if found:
+            return list(dict.fromkeys(found))
+    return []
+
+
+def _intervals(result: RunResult, scenario: Scenario, ts: pd.DataFrame) -> list[dict[str, Any]]:
+    max_force = scenario.human.arm.max_force_n
+    t = ts["t"].to_numpy(dtype=float)
+    labels = _interval_labels(result, scenario)
+    entries: list[dict[str, Any]] = []
+    if labels:
+        column = ts["interval"].to_numpy()
+        for label in labels:
+            rows = ts[column == label]  # empty when the run never reached this label
+            entries.append({
+                "name": str(label),
+                "start_s": _num(rows["t"].min()) if len(rows) else None,
+                "end_s": _num(rows["t"].max()) if len(rows) else None,
+                **_row_stats(rows, max_force),
+            })
+        return entries
+
+    events = sorted(result.events, key=lambda e: e["t"])
+    starts = [e for e in events if e.get("kind") == "segment_start"]
+    ends = [e for e in events if e.get("kind") == "segment_end"]
+    for i, start in enumerate(starts):
+        index = start.get("segment", i)
+        end = next((e for e in ends if e.get("segment", index) == index and e["t"] >= start["t"]), None)
+        t0, t1 = float(start["t"]), None if end is None else float(end["t"])
+        inside = (t >= t0) & (t < t1) if t1 is not None else (t >= t0)
+        name = start.get("name")
+        if name is None:
+            names = result.segment_names
+            name = names[index] if isinstance(index, int) and 0 <= index < len(names) else f"segment {index}"
+        entries.append({"name": str(name), "start_s": _num(t0), "end_s": _num(t1),
+                        **_row_stats(ts[inside], max_force)})
+    return entries
+
+
+def compute_metrics(result: RunResult, scenario: Scenario) -> dict[str, Any]:
+    r"""Task and interaction metrics of one run; every value is a plain JSON type (NaN becomes null).
+
+    Keys:
+        ``completed``: the run reported ``script_complete`` without a failure, at
+        :math:`t \le` ``sim.duration_s``.
+        ``completion_time_s``: :math:`t_c` of Sec. VI.D, ``script_complete`` minus the first
+        ``segment_start`` (null when not completed).
+        ``alignment_m``: :math:`D_{AM}` of Sec. VI.D,
+        :math:`\frac{1}{t_e - t_s}\int_{t_s}^{t_e} \| r_{crm} - r_{chm} - (r_{srm} - r_{shm}) \| dt`
+        from the grasp markers, the start :math:`s` being the first row, :math:`t_s` the first
+        ``segment_start`` and :math:`t_e` the ``script_complete`` time (else the last row).
+        ``mean_force_n`` / ``peak_force_n``: :math:`\|f\|` of the F/T force, mean over the rows
+        where the partner moves / peak over all rows.
+        ``alpha_mean``: mean :math:`\alpha` over the moving rows.
+        ``ee_hand_velocity_rms_mps``: RMS of :math:`\| v_{ee} - v_{hand} \|` over the moving rows.
+        ``human_effort_pct``: mean partner arm force over the moving rows, in % of
+        ``human.arm.max_force_n`` (a simulated stand-in for the paper's %MVC).
+        ``protective_stops``: number of ``protective_stop`` events.
+        ``real_time_factor``, ``sim_s``, ``wall_s``; ``controller_median_ms``.
+        ``intervals``: one entry per sub-movement (``segment_start`` to ``segment_end``; an
+        unfinished one has ``end_s`` null and runs to the last row) or, when the segments
+        carry ``interval`` labels, one per label over the rows whose ``interval`` column equals
+        it; each with ``name, start_s, end_s, alpha_mean, mean_force_n, human_effort_pct``.
+        ``failure``: null, or what went wrong.
+
+    Raises:
+        ValueError: the time series lacks a column the metrics need (it must follow
+            ``aci_cli.sim.result.TIMESERIES_COLUMNS``).
+    """
+    ts = result.timeseries
+    missing = [c for c in REQUIRED_COLUMNS if c not in ts.columns]
+    if missing and len(ts):
+        raise ValueError(
+            f"timeseries lacks column(s) {', '.join(missing)}; "
+            "a run must log the columns of aci_cli.sim.result.TIMESERIES_COLUMNS"
+        )
+    if missing:  # an empty log (a run that failed at once): no rows, every column
+        ts = ts.reindex(columns=list(dict.fromkeys([*ts.columns, *REQUIRED_COLUMNS])))
+    ts = ts.sort_values("t", kind="stable").reset_index(drop=True)
+
+    events = result.events
+    first_start = _first_event(events, "segment_start")
+    complete = _first_event(events, "script_complete")
+    t_first = float(ts["t"].iloc[0]) if len(ts) else 0.0
+    t_start = float(first_start["t"]) if first_start else t_first
+    completed = bool(result.completed and complete is not None and complete["t"] <= scenario.sim.duration_s)
+    t_end = float(complete["t"]) if complete else (float(ts["t"].iloc[-1]) if len(ts) else t_start)
+
+    moving = ts["moving"].to_numpy(dtype=float) == 1
+    rows = ts[moving]
+    force = _norm(ts, ("f_x", "f_y", "f_z"))
+    v_err = ts.loc[moving, ["v_ee_x", "v_ee_y", "v_ee_z"]].to_numpy(dtype=float) - ts.loc[
+        moving, ["hand_vx", "hand_vy", "hand_vz"]
+    ].to_numpy(dtype=float)
+    v_err_sq = np.einsum("ij,ij->i", v_err, v_err)
+    rms = _mean(v_err_sq)
+    stats = _row_stats(rows, scenario.human.arm.max_force_n)
+    controller_ms = ts["controller_ms"].to_numpy(dtype=float)
+
+    failure = result.failure
+    if failure is None:
+        event = _first_event(events, "failure")
+        failure = None if event is None else str(event.get("message", "failure"))
+
+    return {
+        "completed": completed,
+        "completion_time_s": _num(t_end - t_start) if completed else None,
+        "alignment_m": _alignment(ts, t_start, t_end),
+        "mean_force_n": stats["mean_force_n"],
+        "peak_force_n": _num(np.nanmax(force)) if force.size and not np.all(np.isnan(force)) else None,
+        "alpha_mean": stats["alpha_mean"],
+        "ee_hand_velocity_rms_mps": None if rms is None else math.sqrt(rms),
+        "human_effort_pct": stats["human_effort_pct"],
+        "protective_stops": sum(1 for e in events if e.get("kind") == "protective_stop"),
+        "real_time_factor": _num(result.real_time_factor),
+        "sim_s": _num(result.sim_s),
+        "wall_s": _num(result.wall_s),
+        "controller_median_ms": (
+            _num(np.nanmedian(controller_ms)) if controller_ms.size and not np.all(np.isnan(controller_ms))
+            else None
+        ),
+        "intervals": _intervals(result, scenario, ts),
+        "failure": None if failure is None else str(failure),
+    }
