@@ -28,12 +28,12 @@ human:
     kind: scripted
     start_pause_s: 1.0
     segments:
-      - {name: x_forward, direction: [1, 0, 0], distance_m: 0.5, speed_mps: 0.15, pause_s: 1.0, interval: 1}
-      - {name: x_back, direction: [-1, 0, 0], distance_m: 0.5, speed_mps: 0.15, pause_s: 1.0, interval: 2}
-      - {name: y_left, direction: [0, 1, 0], distance_m: 0.4, speed_mps: 0.15, pause_s: 1.0, interval: 3}
-      - {name: y_right, direction: [0, -1, 0], distance_m: 0.4, speed_mps: 0.15, pause_s: 1.0, interval: 4}
-      - {name: z_up, direction: [0, 0, 1], distance_m: 0.2, speed_mps: 0.1, pause_s: 1.0, interval: 5}
-      - {name: z_down, direction: [0, 0, -1], distance_m: 0.2, speed_mps: 0.1, pause_s: 1.0, interval: 6}
+      - {name: x_forward, direction: [1, 0, 0], distance_m: 0.5, speed_mps: 0.15, pause_s: 1.0}
+      - {name: x_back, direction: [-1, 0, 0], distance_m: 0.5, speed_mps: 0.15, pause_s: 1.0}
+      - {name: y_left, direction: [0, 1, 0], distance_m: 0.4, speed_mps: 0.15, pause_s: 1.0}
+      - {name: y_right, direction: [0, -1, 0], distance_m: 0.4, speed_mps: 0.15, pause_s: 1.0}
+      - {name: z_up, direction: [0, 0, 1], distance_m: 0.2, speed_mps: 0.1, pause_s: 1.0}
+      - {name: z_down, direction: [0, 0, -1], distance_m: 0.2, speed_mps: 0.1, pause_s: 1.0}
 
 sim:
   duration_s: 45.0

@@ -1,0 +1,388 @@
+"""The ``aci`` command line: parse, call, print. The work is done in config, batch, results, bench_*.
+
+Exit status: 0 for a finished run (also when the co-carry itself did not complete: that is a
+result), 1 when the simulation went wrong or the program failed, 2 for bad input
+(``error: <file>: <key>: <reason>`` on stderr). ``aci --debug ...`` re-raises instead.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import sys
+from collections.abc import Iterator, Sequence
+from contextlib import contextmanager
+from datetime import datetime
+from pathlib import Path
+from typing import Annotated, Any
+
+import typer
+
+from aci_cli import __version__, config
+from aci_cli.config import ScenarioError
+
+app = typer.Typer(
+    name="aci",
+    help="Human-robot co-transportation experiments in PyBullet: the Adaptive Collaborative Interface "
+    "(ACI), admittance and teleoperation, from YAML scenarios.",
+    no_args_is_help=True,
+    add_completion=False,
+    pretty_exceptions_enable=False,
+    context_settings={"help_option_names": ["-h", "--help"]},
+)
+bench_app = typer.Typer(
+    help="Speed benchmarks: the whole-body controller alone, and the simulated closed loop.",
+    no_args_is_help=True,
+)
+app.add_typer(bench_app, name="bench")
+
+RESULTS = Path("results")
+_state = {"debug": False}
+
+# Metrics shown after `aci run`, in this order (those the metrics provide).
+RUN_SUMMARY = (
+    ("completed", "completed"),
+    ("completion_time_s", "completion time [s]"),
+    ("alpha_mean", "alpha mean"),
+    ("tool_travel_m", "tool travel [m]"),
+    ("alignment_m", "alignment D_AM [m]"),
+    ("mean_force_n", "mean force [N]"),
+    ("peak_force_n", "peak force [N]"),
+    ("ee_hand_velocity_rms_mps", "v_ee - v_h rms [m/s]"),
+    ("human_effort_pct", "human effort [% max]"),
+    ("protective_stops", "protective stops"),
+    ("real_time_factor", "real-time factor"),
+    ("controller_median_ms", "controller median [ms]"),
+)
+BATCH_COLUMNS = (
+    "scenario", "controller", "completed", "completion_time_s", "alpha_mean", "tool_travel_m",
+    "peak_force_n", "human_effort_pct", "real_time_factor",
+)
+DEMO_COLUMNS = (
+    "scenario", "controller", "completed", "completion_time_s", "alpha_mean", "tool_travel_m", "peak_force_n",
+)
+PAPER_OUTCOMES = """\
+Section V of the paper: rigid rod - admittance completes, teleop does not (the robot stands
+still), ACI completes with alpha ~ 0; rope - admittance does not complete (the robot barely
+moves), teleop completes, ACI completes with alpha ~ 1."""
+
+# --- options shared by several commands ------------------------------------------------------------
+
+SetOption = Annotated[
+    list[str] | None,
+    typer.Option(
+        "--set", "-s", metavar="KEY=VALUE",
+        help="Override a dotted key of the scenario, VALUE in YAML (repeatable): "
+        "--set object.length_m=1.2 --set controller.admittance.damping=[40,40,40] "
+        "--set human.motion.segments.0.distance_m=0.3",
+    ),
+]
+ControllersOption = Annotated[
+    str | None,
+    typer.Option(
+        "--controllers", "-c", metavar="K,K,...",
+        help="Comma-separated controllers to run (default: aci,admittance,teleop).",
+    ),
+]
+JobsOption = Annotated[
+    int | None,
+    typer.Option("--jobs", "-j", min=1, help="Parallel processes (default: the number of CPUs)."),
+]
+QuietOption = Annotated[bool, typer.Option("--quiet", "-q", help="No progress bar.")]
+
+
+# --- output helpers --------------------------------------------------------------------------------
+
+
+def _err(message: str) -> None:
+    typer.echo(message, err=True)
+
+
+def _fmt(value: Any) -> str:
+    if value is None:
+        return "-"
+    if isinstance(value, bool):
+        return "yes" if value else "no"
+    if isinstance(value, float):
+        if not math.isfinite(value):
+            return "-"
+        return f"{value:.3g}" if abs(value) < 1e-3 and value != 0 else f"{value:.3f}".rstrip("0").rstrip(".")
+    return str(value)
+
+
+def format_table(rows: Sequence[dict[str, Any]], columns: Sequence[str]) -> str:
+    def clean(v: Any) -> Any:
+        # pandas gives NaN for a missing value and numpy.bool_ for a bool column
+        if hasattr(v, "item"):
+            v = v.item()
+        if isinstance(v, float) and math.isnan(v):
+            return None
+        return v
+
+    body = [[_fmt(clean(r.get(c))) for c in columns] for r in rows]
+    widths = [max([len(c)] + [len(b[i]) for b in body]) for i, c in enumerate(columns)]
+    lines = ["  ".join(c.ljust(w) for c, w in zip(columns, widths, strict=True))]
+    lines.append("  ".join("-" * w for w in widths))
+    lines += ["  ".join(v.ljust(w) for v, w in zip(b, widths, strict=True)) for b in body]
+    return "\n".join(lines)
+
+
+def _stamp() -> str:
+    return datetime.now().strftime("%Y%m%d-%H%M%S")
+
+
+def _fresh(path: Path) -> Path:
+    """``path``, or ``path-2``, ``path-3``... if it is taken (two runs in the same second)."""
+    candidate, n = path, 1
+    while candidate.exists():
+        n += 1
+        candidate = path.with_name(f"{path.name}-{n}")
+    return candidate
+
+
+@contextmanager
+def _guard() -> Iterator[None]:
+    """Bad input -> exit 2, anything unexpected -> exit 1, both without a traceback (unless --debug)."""
+    try:
+        yield
+    except typer.Exit:
+        raise
+    except ScenarioError as exc:
+        if _state["debug"]:
+            raise
+        _err(f"error: {exc}")
+        raise typer.Exit(2) from None
+    except KeyboardInterrupt:
+        if _state["debug"]:
+            raise
+        _err("interrupted")
+        raise typer.Exit(130) from None
+    except Exception as exc:
+        if _state["debug"]:
+            raise
+        _err(f"error: {type(exc).__name__}: {exc}")
+        _err("(run `aci --debug ...` for the traceback)")
+        raise typer.Exit(1) from None
+
+
+def _version(value: bool) -> None:
+    if value:
+        typer.echo(f"aci {__version__}")
+        raise typer.Exit()
+
+
+@app.callback()
+def _main(
+    debug: Annotated[
+        bool, typer.Option("--debug", help="Show the full traceback of an unexpected error (re-raise).")
+    ] = False,
+    version: Annotated[
+        bool, typer.Option("--version", callback=_version, is_eager=True, help="Print the version and exit.")
+    ] = False,
+) -> None:
+    _state["debug"] = debug
+
+
+# --- commands --------------------------------------------------------------------------------------
+
+
+@app.command()
+def validate(
+    files: Annotated[list[Path], typer.Argument(help="Scenario YAML files.", show_default=False)],
+    set_: SetOption = None,
+) -> None:
+    """Check scenario files (with defaults and --set overrides): OK per file, or the bad key and why.
+
+    Every file is checked; the exit status is 2 if any was bad.
+    """
+    bad = 0
+    for file in files:
+        try:
+            s = config.load(file, set_ or [])
+        except ScenarioError as exc:
+            _err(f"error: {exc}")
+            bad += 1
+            continue
+        motion = s.human.motion
+        what = f"{len(motion.segments)} segments" if motion.kind == "scripted" else f"recorded {motion.file}"
+        summary = f"{s.name}: {s.object.kind}, {s.controller.kind}, {what}, {_fmt(s.sim.duration_s)} s"
+        typer.echo(f"OK  {file}  ({summary})")
+    if bad:
+        raise typer.Exit(2)
+
+
+@app.command()
+def run(
+    file: Annotated[Path, typer.Argument(help="Scenario YAML file.", show_default=False)],
+    controller: Annotated[
+        str | None,
+        typer.Option("--controller", "-c", help="aci, admittance or teleop (default: the scenario's)."),
+    ] = None,
+    set_: SetOption = None,
+    out: Annotated[
+        Path | None,
+        typer.Option("--out", "-o", help="Run folder (default: results/<scenario>_<controller>_<time>)."),
+    ] = None,
+    gui: Annotated[bool, typer.Option("--gui", help="Open the PyBullet window.")] = False,
+    quiet: QuietOption = False,
+) -> None:
+    """Simulate one co-carry and write its folder.
+
+    The folder holds scenario.yaml (resolved, with seed and versions), timeseries.csv, mocap.csv,
+    events.json, plots/run.png and, last, metrics.json. Exit 0 when the run finished (whether or
+    not the partner's task completed), 1 when the simulation failed, 2 for bad input.
+    """
+    from aci_cli.batch import ProgressBar, parse_controllers, run_one
+
+    with _guard():
+        overrides = list(set_ or [])
+        if controller is not None:
+            (controller,) = parse_controllers([controller], source="--controller")
+            overrides.append(f"controller.kind={controller}")
+        scenario = config.load(file, overrides)
+        kind = scenario.controller.kind
+        run_dir = out if out is not None else _fresh(RESULTS / f"{scenario.name}_{kind}_{_stamp()}")
+        duration = scenario.sim.duration_s
+        bar = None if quiet else ProgressBar(f"{scenario.name}/{kind}")
+
+        def progress(fraction: float) -> None:
+            if bar:
+                bar.update(fraction, f"sim {fraction * duration:.1f}/{_fmt(duration)} s")
+
+        try:
+            outcome = run_one(scenario, run_dir, gui=gui, progress=progress, command=sys.argv)
+        finally:
+            if bar:
+                bar.close()
+        if outcome.failure:
+            _err(f"error: simulation failed: {outcome.failure}")
+            _err(f"partial results (no metrics.json): {outcome.run_dir}")
+            raise typer.Exit(1)
+        metrics = outcome.metrics or {}
+        done = metrics.get("completed")
+        verdict = "task completed" if done else "task NOT completed" if done is not None else "finished"
+        typer.echo(f"{scenario.name} / {kind}: {verdict}")
+        for key, title in RUN_SUMMARY:
+            if key in metrics:
+                typer.echo(f"  {title:<26}{_fmt(metrics[key])}")
+        typer.echo(f"results: {outcome.run_dir}")
+
+
+def _batch(
+    files: Sequence[Path], controllers: str | None, set_: list[str] | None, jobs: int | None,
+    out: Path, quiet: bool, columns: Sequence[str],
+) -> None:
+    from aci_cli.batch import SUMMARY, parse_controllers, run_batch
+
+    names = parse_controllers(controllers)
+    summary = run_batch(files, names, set_ or [], jobs, out, progress=not quiet, command=sys.argv)
+    rows = summary.to_dict("records")
+    typer.echo(format_table(rows, columns))
+    failed = [r for r in rows if isinstance(r.get("failure"), str) and r["failure"]]
+    for r in failed:
+        _err(f"error: {r['scenario']}/{r['controller']}: simulation failed: {r['failure']}")
+    typer.echo(f"summary: {out / SUMMARY}")
+    if failed:
+        raise typer.Exit(1)
+
+
+@app.command()
+def batch(
+    files: Annotated[list[Path], typer.Argument(help="Scenario YAML files.", show_default=False)],
+    controllers: ControllersOption = None,
+    set_: SetOption = None,
+    jobs: JobsOption = None,
+    out: Annotated[
+        Path | None, typer.Option("--out", "-o", help="Batch folder (default: results/batch_<time>).")
+    ] = None,
+    quiet: QuietOption = False,
+) -> None:
+    """Run every scenario with every controller in parallel processes.
+
+    Writes <out>/<scenario>/<controller>/ per run, <out>/summary.csv (one row per run) and
+    <out>/<scenario>/comparison.png. All inputs are checked before the first run. Exit 1 if a
+    simulation failed.
+    """
+    with _guard():
+        _batch(files, controllers, set_, jobs, out or _fresh(RESULTS / f"batch_{_stamp()}"), quiet,
+               BATCH_COLUMNS)
+
+
+@app.command()
+def demo(
+    jobs: JobsOption = None,
+    set_: SetOption = None,
+    out: Annotated[
+        Path | None, typer.Option("--out", "-o", help="Folder (default: results/extremities_<time>).")
+    ] = None,
+    quiet: QuietOption = False,
+) -> None:
+    """The extremities experiment of Section V: rigid rod and rope, each with aci, admittance, teleop.
+
+    Runs the six co-carries as a batch and prints one row per run.
+    """
+    from aci_cli.bench_sim import EXTREMITIES
+
+    with _guard():
+        _batch(list(EXTREMITIES), None, set_, jobs, out or _fresh(RESULTS / f"extremities_{_stamp()}"),
+               quiet, DEMO_COLUMNS)
+        typer.echo(PAPER_OUTCOMES)
+
+
+@bench_app.command("wbc")
+def bench_wbc_command(
+    steps: Annotated[int, typer.Option("--steps", "-n", min=1, help="Controller steps to time.")] = 2000,
+    as_json: Annotated[bool, typer.Option("--json", help="Print JSON.")] = False,
+) -> None:
+    """Time the whole-body controller step (median, p99) against its baseline."""
+    with _guard():
+        from aci_cli.bench_wbc import bench_wbc
+        from aci_cli.results import to_jsonable
+
+        stats = bench_wbc(steps)
+        if as_json:
+            typer.echo(json.dumps(to_jsonable(stats), indent=2))
+            return
+        for key, value in stats.items():
+            typer.echo(f"{key:<22}{_fmt(value)}")
+
+
+@bench_app.command("sim")
+def bench_sim_command(
+    files: Annotated[
+        list[Path] | None,
+        typer.Argument(help="Scenario YAML files (default: the two extremities scenarios).",
+                       show_default=False),
+    ] = None,
+    as_json: Annotated[bool, typer.Option("--json", help="Print a JSON list.")] = False,
+    controllers: ControllersOption = None,
+    duration: Annotated[
+        float | None,
+        typer.Option("--duration", "-d",
+                     help="Simulated seconds per run (default: each scenario's sim.duration_s)."),
+    ] = None,
+    set_: SetOption = None,
+) -> None:
+    """Real-time factor of the closed loop, and how far it is from physics alone.
+
+    Physics alone: the same world stepped for the same simulated time with no controller.
+    """
+    with _guard():
+        from aci_cli.batch import parse_controllers
+        from aci_cli.bench_sim import bench_sim, format_table
+        from aci_cli.results import to_jsonable
+
+        rows = bench_sim(files, parse_controllers(controllers), duration, set_ or [],
+                         on_start=lambda label: _err(f"bench sim: {label} ..."))
+        typer.echo(json.dumps(to_jsonable(rows), indent=2) if as_json else format_table(rows))
+        if any(r.get("failure") for r in rows):
+            raise typer.Exit(1)
+
+
+def main() -> None:
+    """Console script ``aci``."""
+    app()
+
+
+if __name__ == "__main__":
+    main()
