@@ -81,7 +81,9 @@ class CollaborativeInterface:
         """One control step.
 
         Args:
-            force: Filtered, tared F/T force [N], shape (3,), world frame.
+            force: Filtered, tared F/T force [N], shape (3,), world frame: the force the partner
+                applies on the robot through the object (a push along +x gives +f_x, and the
+                admittance moves the robot along +x).
             v_h: Partner's hand velocity from the MoCap [m/s], shape (3,), world frame.
         """
         v_adm = self.admittance.step(force)
