@@ -20,6 +20,8 @@ from .tracking_task import TwistTrackingTask
 
 # The QP's position limit lets a joint cover this fraction of its remaining range per step.
 POSITION_LIMIT_GAIN = 0.95
+# Tolerance on |R R^T - I| for a reference rotation matrix.
+ROTATION_TOL = 1e-6
 # Singular values of J below this (relative to the largest) count as zero in J^+ J.
 NULL_SPACE_RCOND = 1e-9
 
@@ -238,6 +240,22 @@ class WholeBodyController:
             raise ValueError(f"q contains NaN or inf: {q}")
         return q
 
+    @staticmethod
+    def _check_reference(
+        x_d_pos: np.ndarray, x_d_rot: np.ndarray, xdot_d: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        pos = np.asarray(x_d_pos, dtype=float)
+        rot = np.asarray(x_d_rot, dtype=float)
+        twist = np.asarray(xdot_d, dtype=float)
+        for name, value, shape in (("x_d_pos", pos, (3,)), ("x_d_rot", rot, (3, 3)), ("xdot_d", twist, (6,))):
+            if value.shape != shape:
+                raise ValueError(f"{name} must have shape {shape}, got {value.shape}")
+            if not np.all(np.isfinite(value)):
+                raise ValueError(f"{name} contains NaN or inf: {value}")
+        if np.abs(rot @ rot.T - np.eye(3)).max() > ROTATION_TOL or np.linalg.det(rot) < 0.0:
+            raise ValueError(f"x_d_rot must be a rotation matrix (R R^T = I, det R = +1), got {rot.tolist()}")
+        return pos, rot, twist
+
     def tool_pose(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """World pose (position (3,), rotation matrix (3, 3)) of the tool frame at ``q``."""
         q = self._check_q(q)
@@ -276,7 +294,7 @@ class WholeBodyController:
         :math:`H = J^T W_1 J + k^2 W_2`, :math:`c = -dt\,J^T W_1 (\dot x_d + K (x_d \ominus x))`.
         """
         q = self._check_q(q)
-        self._tracking.set_reference(x_d_pos, x_d_rot, xdot_d)
+        self._tracking.set_reference(*self._check_reference(x_d_pos, x_d_rot, xdot_d))
         g = self.gains
         # pinocchio: the arm's manipulability -> k.
         J = self.jacobian(q)
