@@ -394,3 +394,22 @@ def test_adaptive_damping_is_what_keeps_it_smooth():
     """Same push with k fixed at damping_min: qdot jumps by more than 1 rad/s within one step."""
     _, max_jump = _push_into_singularity(WRIST_2, gains(damping_max=GAINS.damping_min), duration=1.0)
     assert max_jump > 1.0, max_jump
+
+
+def test_bench_wbc_reports_the_contract_keys():
+    from aci_cli.bench_wbc import bench_wbc
+
+    r = bench_wbc(steps=50)
+    for key in (
+        "median_ms",
+        "p99_ms",
+        "mean_ms",
+        "baseline_median_ms",
+        "baseline_p99_ms",
+        "baseline_mean_ms",
+    ):
+        assert isinstance(r[key], float) and 0.0 < r[key] < 100.0, (key, r[key])
+    assert r["steps"] == 50
+    assert r["rms_position_error_m"] < 5e-3
+    with pytest.raises(ValueError, match="steps"):
+        bench_wbc(steps=0)
