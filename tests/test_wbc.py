@@ -11,6 +11,7 @@ import pytest
 
 from aci_cli.config import WBCGains
 from aci_cli.control.wbc import (
+    WBCError,
     WholeBodyController,
     damping_factor,
     default_wbc_gains,
@@ -271,6 +272,10 @@ def test_rejects_bad_input(controller):
         controller.step(q, p, R, np.zeros(3))
     with pytest.raises(ValueError, match="rotation"):
         controller.step(q, p, R.T * 2.0, np.zeros(6))
+    q_out = q.copy()
+    q_out[ELBOW] = 3.3  # beyond +pi, farther than one step at 3.14 rad/s can recover
+    with pytest.raises(WBCError, match="elbow_joint = 3.3000 not in"):
+        controller.step(q_out, p, R, np.zeros(6))
     with pytest.raises(ValueError, match="dt"):
         WholeBodyController(GAINS, 0.0)
     with pytest.raises(TypeError, match="WBCGains"):

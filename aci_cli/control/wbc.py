@@ -27,7 +27,7 @@ NULL_SPACE_RCOND = 1e-9
 
 
 class WBCError(RuntimeError):
-    """The whole-body controller could not produce joint velocities (bad input or infeasible QP)."""
+    """The whole-body controller could not produce joint velocities (its QP is infeasible)."""
 
 
 def default_wbc_gains() -> WBCGains:
@@ -330,10 +330,18 @@ class WholeBodyController:
         problem = self.primary_problem(q, x_d_pos, x_d_rot, xdot_d)
         result = qpsolvers.solve_problem(problem, solver="daqp")
         if not result.found or result.x is None:
-            raise WBCError(
-                f"primary-task QP (daqp) found no solution at q={q.tolist()}; is q within its "
-                f"position limits [{self._q_min.tolist()}, {self._q_max.tolist()}]?"
+            outside = [
+                f"{name} = {value:.4f} not in [{lo:.4f}, {hi:.4f}]"
+                for name, value, lo, hi in zip(kairos.JOINTS, q, self._q_min, self._q_max, strict=True)
+                if not lo <= value <= hi
+            ]
+            reason = (
+                "joints outside their position limits by more than one step at maximum velocity: "
+                + "; ".join(outside)
+                if outside
+                else f"q = {q.tolist()} is within its limits"
             )
+            raise WBCError(f"primary-task QP (daqp) found no solution: {reason}")
         lower, upper = self.velocity_bounds(q)
         # The QP satisfies the bounds up to the solver's tolerance; clip that residue away.
         qdot_1 = np.clip(result.x / self.dt, lower, upper)
