@@ -117,6 +117,10 @@ def _flush_c_stdio() -> None:
         pass
 
 
+# In a batch worker, native chatter would only break the parent's progress bar: discard it.
+_discard_native_stdout = False
+
+
 @contextmanager
 def native_stdout_to_stderr() -> Iterator[None]:
     """Send what native code prints to stdout (PyBullet's build time, its URDF notes) to stderr.
@@ -126,7 +130,12 @@ def native_stdout_to_stderr() -> Iterator[None]:
     try:
         sys.stdout.flush()
         saved = os.dup(1)
-        os.dup2(2, 1)
+        if _discard_native_stdout:
+            devnull = os.open(os.devnull, os.O_WRONLY)
+            os.dup2(devnull, 1)
+            os.close(devnull)
+        else:
+            os.dup2(2, 1)
     except (OSError, ValueError):
         yield
         return
@@ -190,12 +199,11 @@ def run_one(
     ``failure.json``. An exception from the runner or the metrics is written to ``failure.json``
     as well (with its traceback) and then re-raised.
     """
-    from aci_cli.analysis.metrics import compute_metrics
-
     run_dir = Path(run_dir)
     name, kind = scenario.name, scenario.controller.kind
     try:
         with native_stdout_to_stderr():
+            from aci_cli.analysis.metrics import compute_metrics
             from aci_cli.sim import runner
 
             result = runner.run(scenario, gui=gui, progress=progress)
@@ -301,12 +309,16 @@ def prepare(
 
 # --- the pool --------------------------------------------------------------------------------------
 
+# Share of a run's progress that is the simulation; the rest is metrics, files and the figure.
+SIM_SHARE = 0.9
+
 _progress_queue: Any = None
 
 
 def _init_worker(progress_queue: Any) -> None:
-    global _progress_queue
+    global _progress_queue, _discard_native_stdout
     _progress_queue = progress_queue
+    _discard_native_stdout = True
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # the parent handles Ctrl-C and stops the pool
 
 
@@ -342,7 +354,7 @@ def _run_serial(jobs: list[Job], bar: ProgressBar | None, command: list[str]) ->
     for i, job in enumerate(jobs):
         def report(fraction: float, i: int = i, job: Job = job) -> None:
             if bar:
-                bar.update((i + fraction) / n, f"{i}/{n} runs  {job.label}")
+                bar.update((i + SIM_SHARE * fraction) / n, f"{i}/{n} runs  {job.label}")
 
         try:
             outcomes.append(run_one(job.scenario, job.run_dir, progress=report, command=command))
@@ -391,7 +403,7 @@ def _run_pool(
                 except queue_module.Empty:
                     break
                 if index not in outcomes:
-                    fractions[index] = max(fractions[index], fraction)
+                    fractions[index] = max(fractions[index], SIM_SHARE * fraction)
             if bar:
                 bar.update(sum(fractions) / n, f"{len(outcomes)}/{n} runs")
     except BaseException:

@@ -106,7 +106,9 @@ def _fmt(value: Any) -> str:
     if isinstance(value, float):
         if not math.isfinite(value):
             return "-"
-        return f"{value:.3g}" if abs(value) < 1e-3 and value != 0 else f"{value:.3f}".rstrip("0").rstrip(".")
+        if value != 0 and abs(value) < 1e-3:
+            return f"{value:.2e}"
+        return f"{value:.0f}" if abs(value) >= 1e4 else f"{value:.3f}"
     return str(value)
 
 
@@ -205,7 +207,7 @@ def validate(
             continue
         motion = s.human.motion
         what = f"{len(motion.segments)} segments" if motion.kind == "scripted" else f"recorded {motion.file}"
-        summary = f"{s.name}: {s.object.kind}, {s.controller.kind}, {what}, {_fmt(s.sim.duration_s)} s"
+        summary = f"{s.name}: {s.object.kind}, {s.controller.kind}, {what}, {s.sim.duration_s:g} s"
         typer.echo(f"OK  {file}  ({summary})")
     if bad:
         raise typer.Exit(2)
@@ -247,7 +249,7 @@ def run(
 
         def progress(fraction: float) -> None:
             if bar:
-                bar.update(fraction, f"sim {fraction * duration:.1f}/{_fmt(duration)} s")
+                bar.update(fraction, f"sim {fraction * duration:.1f}/{duration:g} s")
 
         try:
             outcome = run_one(scenario, run_dir, gui=gui, progress=progress, command=sys.argv)
@@ -343,8 +345,9 @@ def bench_wbc_command(
         if as_json:
             typer.echo(json.dumps(to_jsonable(stats), indent=2))
             return
+        width = max((len(str(k)) for k in stats), default=0) + 2
         for key, value in stats.items():
-            typer.echo(f"{key:<22}{_fmt(value)}")
+            typer.echo(f"{key:<{width}}{_fmt(value)}")
 
 
 @bench_app.command("sim")
