@@ -201,6 +201,7 @@ class MoCapConfig(Strict):
     latency_s: NonNegativeFloat
     position_noise_m: NonNegativeFloat
     velocity_noise_mps: NonNegativeFloat
+    velocity_filter_hz: PositiveFloat
     yaw_noise_rad: NonNegativeFloat
 
 

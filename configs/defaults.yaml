@@ -41,6 +41,7 @@ sensors:
     latency_s: 0.02
     position_noise_m: 0.0005
     velocity_noise_mps: 0.005
+    velocity_filter_hz: 8.0     # the suit's velocity estimate is smoothed (Xsens outputs filtered twists)
     yaw_noise_rad: 0.002
 safety:
   base_speed_mps: 1.0

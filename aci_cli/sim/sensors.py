@@ -1,0 +1,83 @@
+"""What the controller may see: the wrist F/T force and the MoCap stream, each with its real-world flaws.
+
+- ``FTSensor``: the force the object exerts on the tool, tared at grasp (the object's
+  weight share removed), plus Gaussian noise, through a first-order low-pass filter.
+- ``MoCap``: samples torso and hand at ``rate_hz``, adds noise, smooths the hand velocity
+  (first order, ``velocity_filter_hz``), and delivers each sample ``latency_s`` later;
+  between samples the last delivered one holds.
+"""
+
+from __future__ import annotations
+
+from collections import deque
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..config import FTSensorConfig, MoCapConfig
+
+
+class FTSensor:
+    def __init__(self, cfg: FTSensorConfig, dt: float, rng: np.random.Generator):
+        self.cfg, self.rng = cfg, rng
+        self.beta = 1.0 - np.exp(-2.0 * np.pi * cfg.cutoff_hz * dt)  # exact discretisation of 1/(tau s + 1)
+        self.offset = np.zeros(3)
+        self.filtered = np.zeros(3)
+
+    def tare(self, raw_mean: np.ndarray) -> None:
+        self.offset = np.asarray(raw_mean, float).copy()
+        self.filtered = np.zeros(3)
+
+    def read(self, raw: np.ndarray) -> np.ndarray:
+        noisy = raw - self.offset + self.rng.normal(0.0, self.cfg.noise_n, 3) if self.cfg.noise_n else raw - self.offset
+        self.filtered = self.filtered + self.beta * (noisy - self.filtered)
+        return self.filtered
+
+
+@dataclass(frozen=True)
+class MoCapSample:
+    t: float
+    torso_pos: np.ndarray
+    torso_yaw: float
+    hand_pos: np.ndarray
+    hand_yaw: float
+    v_h: np.ndarray
+    torso_yaw_rate: float
+
+
+class MoCap:
+    def __init__(self, cfg: MoCapConfig, rng: np.random.Generator):
+        self.cfg, self.rng = cfg, rng
+        self.period = 1.0 / cfg.rate_hz
+        self._beta_v = 1.0 - np.exp(-2.0 * np.pi * cfg.velocity_filter_hz * self.period)
+        self._v_h = np.zeros(3)
+        self._next_sample_t = 0.0
+        self._pending: deque[MoCapSample] = deque()
+        self._prev_torso_yaw: tuple[float, float] | None = None
+        self.latest: MoCapSample | None = None
+        self.log: list[tuple[float, ...]] = []  # rows of the recorded-motion format
+
+    def observe(self, t: float, torso_pos, torso_yaw: float, hand_pos, hand_yaw: float, hand_vel) -> MoCapSample:
+        """Offer the true state at time t; returns the sample the controller sees at t."""
+        cfg, rng = self.cfg, self.rng
+        if t + 1e-12 >= self._next_sample_t:
+            self._next_sample_t += self.period
+            torso = np.asarray(torso_pos, float) + rng.normal(0.0, cfg.position_noise_m, 3)
+            hand = np.asarray(hand_pos, float) + rng.normal(0.0, cfg.position_noise_m, 3)
+            t_yaw = torso_yaw + rng.normal(0.0, cfg.yaw_noise_rad)
+            h_yaw = hand_yaw + rng.normal(0.0, cfg.yaw_noise_rad)
+            raw_v = np.asarray(hand_vel, float) + rng.normal(0.0, cfg.velocity_noise_mps, 3)
+            self._v_h = v_h = self._v_h + self._beta_v * (raw_v - self._v_h)
+            rate = 0.0
+            if self._prev_torso_yaw is not None:
+                t_prev, yaw_prev = self._prev_torso_yaw
+                rate = float(np.angle(np.exp(1j * (t_yaw - yaw_prev)))) / (t - t_prev)
+            self._prev_torso_yaw = (t, t_yaw)
+            self._pending.append(MoCapSample(t, torso, t_yaw, hand, h_yaw, v_h, rate))
+            self.log.append((t, *torso, t_yaw, *hand, h_yaw))
+        while self._pending and self._pending[0].t + cfg.latency_s <= t + 1e-12:
+            self.latest = self._pending.popleft()
+        if self.latest is None:  # nothing delivered yet: the stream starts at rest
+            self.latest = MoCapSample(t, np.asarray(torso_pos, float), torso_yaw, np.asarray(hand_pos, float),
+                                      hand_yaw, np.zeros(3), 0.0)
+        return self.latest

@@ -1,0 +1,35 @@
+"""The PyBullet world: a client in DIRECT (or GUI) mode, gravity, the ground, a fixed physics step."""
+
+from __future__ import annotations
+
+import pybullet as pb
+
+
+class World:
+    """Owns one PyBullet client. ``step()`` advances physics by ``1 / physics_hz``."""
+
+    def __init__(self, physics_hz: float, gui: bool = False, solver_iterations: int = 50):
+        self.dt = 1.0 / physics_hz
+        self.client = pb.connect(pb.GUI if gui else pb.DIRECT)
+        if self.client < 0:
+            raise RuntimeError("PyBullet could not open a GUI window (no display?); run without --gui")
+        pb.setGravity(0.0, 0.0, -9.81, physicsClientId=self.client)
+        pb.setTimeStep(self.dt, physicsClientId=self.client)
+        pb.setPhysicsEngineParameter(numSolverIterations=solver_iterations, physicsClientId=self.client)
+        plane = pb.createCollisionShape(pb.GEOM_PLANE, physicsClientId=self.client)
+        self.ground = pb.createMultiBody(0.0, plane, physicsClientId=self.client)
+        if gui:
+            pb.configureDebugVisualizer(pb.COV_ENABLE_GUI, 0, physicsClientId=self.client)
+
+    def step(self) -> None:
+        pb.stepSimulation(physicsClientId=self.client)
+
+    def close(self) -> None:
+        if pb.isConnected(self.client):
+            pb.disconnect(self.client)
+
+    def __enter__(self) -> World:
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
