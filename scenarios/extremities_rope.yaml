@@ -20,7 +20,7 @@ object:
   length_m: 1.3
   slack_m: 0.35
   links: 24
-  mass_kg: 0.3
+  mass_kg: 0.05     # a 6 mm braided rope of 1.3 m weighs 30-50 g
 
 controller:
   kind: aci

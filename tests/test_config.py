@@ -63,7 +63,7 @@ def test_rope_scenario():
     s = config.load(ROPE)
     assert s.name == "extremities_rope"
     o = s.object
-    assert (o.kind, o.length_m, o.slack_m, o.links, o.mass_kg) == ("rope", 1.3, 0.35, 24, 0.3)
+    assert (o.kind, o.length_m, o.slack_m, o.links, o.mass_kg) == ("rope", 1.3, 0.35, 24, 0.05)
     assert o.grasp_distance_m == pytest.approx(0.95)
 
 

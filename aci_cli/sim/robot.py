@@ -26,7 +26,7 @@ def quat_to_matrix(quat) -> np.ndarray:
 
 POSITION_GAIN = 0.3      # PyBullet's joint servo, on the integral of the commanded velocity
 VELOCITY_GAIN = 1.0
-MAX_SERVO_LAG = 0.05     # [rad or m] the integrated reference never leads the joint by more
+MAX_SERVO_LAG = 0.002    # [rad or m] the integrated reference never leads the joint by more
 
 
 class SimRobot:

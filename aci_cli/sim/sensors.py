@@ -51,6 +51,7 @@ class MoCap:
         self.period = 1.0 / cfg.rate_hz
         self._beta_v = 1.0 - np.exp(-2.0 * np.pi * cfg.velocity_filter_hz * self.period)
         self._v_h = np.zeros(3)
+        self._prev_hand: np.ndarray | None = None
         self._next_sample_t = 0.0
         self._pending: deque[MoCapSample] = deque()
         self._prev_torso_yaw: tuple[float, float] | None = None
@@ -66,7 +67,14 @@ class MoCap:
             hand = np.asarray(hand_pos, float) + rng.normal(0.0, cfg.position_noise_m, 3)
             t_yaw = torso_yaw + rng.normal(0.0, cfg.yaw_noise_rad)
             h_yaw = hand_yaw + rng.normal(0.0, cfg.yaw_noise_rad)
-            raw_v = np.asarray(hand_vel, float) + rng.normal(0.0, cfg.velocity_noise_mps, 3)
+            true_hand = np.asarray(hand_pos, float)
+            # The suit's hand velocity is the rate of its (true) hand position, plus noise.
+            if self._prev_hand is None:
+                raw_v = np.asarray(hand_vel, float)
+            else:
+                raw_v = (true_hand - self._prev_hand) / self.period
+            self._prev_hand = true_hand
+            raw_v = raw_v + rng.normal(0.0, cfg.velocity_noise_mps, 3)
             self._v_h = v_h = self._v_h + self._beta_v * (raw_v - self._v_h)
             rate = 0.0
             if self._prev_torso_yaw is not None:
