@@ -1,0 +1,250 @@
+"""Motion sources: the scripted minimum-jerk timeline and the recorded-CSV reader and replay."""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from aci_cli.config import RecordedMotion, ScenarioError, ScriptedMotion
+from aci_cli.sim.motion import RecordedSource, ScriptedSource, read_recorded_motion
+from aci_cli.sim.result import MOCAP_COLUMNS
+
+TORSO0 = np.array([2.0, 0.5, 1.2])
+YAW0 = np.pi / 2
+TORSO_TO_HAND = np.array([0.45, -0.2, -0.35])
+
+
+def _script() -> ScriptedMotion:
+    return ScriptedMotion.model_validate({
+        "kind": "scripted",
+        "start_pause_s": 0.7,
+        "segments": [
+            {"name": "a", "direction": [1, 0, 0], "distance_m": 0.5, "speed_mps": 0.25, "pause_s": 0.4},
+            {"name": "b", "direction": [0, 3, 4], "distance_m": 0.3, "duration_s": 1.5, "pause_s": 0.0,
+             "interval": 2},
+            {"name": "c", "direction": [0, 0, -1], "distance_m": 0.2, "speed_mps": 0.1, "pause_s": 0.6},
+        ],
+    })
+
+
+@pytest.fixture
+def source() -> ScriptedSource:
+    return ScriptedSource(_script(), TORSO0, YAW0, TORSO_TO_HAND)
+
+
+# Timeline of _script(): (start, end) of each move.
+MOVES = [(0.7, 2.7), (3.1, 4.6), (4.6, 6.6)]
+DIRS = [np.array([1.0, 0, 0]), np.array([0, 0.6, 0.8]), np.array([0, 0, -1.0])]
+DISTS = [0.5, 0.3, 0.2]
+
+
+def test_scripted_timeline_attributes(source):
+    assert source.segment_names == ["a", "b", "c"]
+    assert source.segment_intervals == [None, 2, None]
+    assert source.end_of_motion == pytest.approx(6.6)
+    assert source.duration == pytest.approx(7.2)
+
+
+@pytest.mark.parametrize("tau", [0.0, 0.3, 0.699])
+def test_before_start_pause_at_rest(source, tau):
+    it = source.at(tau)
+    assert it.segment == -1
+    assert not it.moving
+    np.testing.assert_allclose(it.torso_pos, TORSO0)
+    np.testing.assert_allclose(it.hand_vel, 0.0)
+
+
+def test_moving_inside_each_sub_movement_along_its_direction(source):
+    offset = np.zeros(3)
+    for i, ((start, end), d, dist) in enumerate(zip(MOVES, DIRS, DISTS, strict=True)):
+        mid = (start + end) / 2
+        it = source.at(mid)
+        assert it.segment == i
+        assert it.moving
+        disp = it.torso_pos - TORSO0 - offset
+        # minimum jerk is symmetric: half the distance at mid-time, along the direction
+        np.testing.assert_allclose(disp, 0.5 * dist * d, atol=1e-12)
+        assert float(it.hand_vel @ d) > 0
+        np.testing.assert_allclose(np.cross(it.hand_vel, d), 0.0, atol=1e-12)
+        # peak speed of minimum jerk = 1.875 x mean speed
+        assert np.linalg.norm(it.hand_vel) == pytest.approx(1.875 * dist / (end - start))
+        offset = offset + dist * d
+
+
+def test_displacement_at_end_of_each_movement_is_distance(source):
+    offset = np.zeros(3)
+    for i, ((_, end), d, dist) in enumerate(zip(MOVES, DIRS, DISTS, strict=True)):
+        it = source.at(end + 1e-9)
+        prev = offset
+        offset = offset + dist * d
+        np.testing.assert_allclose(it.torso_pos - TORSO0, offset, atol=1e-9)
+        assert np.linalg.norm(it.torso_pos - TORSO0 - prev) == pytest.approx(dist, abs=1e-9)
+        # just before the end the motion is still inside the segment
+        before = source.at(end - 1e-6)
+        assert before.moving and before.segment == i
+
+
+def test_pause_between_movements_is_not_moving(source):
+    it = source.at(2.9)  # pause after "a"
+    assert it.segment == 0
+    assert not it.moving
+    np.testing.assert_allclose(it.hand_vel, 0.0)
+    np.testing.assert_allclose(it.torso_pos - TORSO0, [0.5, 0, 0], atol=1e-12)
+
+
+def test_velocity_is_derivative_of_position(source):
+    h = 1e-6
+    for tau in np.linspace(0.75, 6.55, 41):
+        it = source.at(tau)
+        if not it.moving or not source.at(tau - h).moving or not source.at(tau + h).moving:
+            continue
+        fd = (source.at(tau + h).hand_pos - source.at(tau - h).hand_pos) / (2 * h)
+        np.testing.assert_allclose(it.hand_vel, fd, atol=1e-6)
+
+
+def test_after_last_movement_segment_is_count(source):
+    for tau in (6.6 + 1e-9, 7.0, 100.0):
+        it = source.at(tau)
+        assert it.segment == 3
+        assert not it.moving
+        np.testing.assert_allclose(it.hand_vel, 0.0)
+    np.testing.assert_allclose(source.at(100.0).torso_pos - TORSO0, [0.5, 0.18, 0.04], atol=1e-12)
+
+
+def test_hand_is_torso_plus_rotated_offset(source):
+    # yaw = 90 deg: torso x forward -> world +y, torso y left -> world -x
+    expected = np.array([0.2, 0.45, -0.35])
+    for tau in (0.0, 1.3, 4.0, 10.0):
+        it = source.at(tau)
+        np.testing.assert_allclose(it.hand_pos - it.torso_pos, expected, atol=1e-12)
+        assert it.hand_yaw == it.torso_yaw == YAW0
+
+
+# --- recorded motion -------------------------------------------------------------------------
+
+
+def _frame(n: int = 11) -> pd.DataFrame:
+    t = np.linspace(0.3, 1.3, n)
+    return pd.DataFrame({
+        "t": t,
+        "torso_x": 1.0 + t, "torso_y": 0.5 * t, "torso_z": np.full(n, 1.2), "torso_yaw": 0.1 * t,
+        "hand_x": 1.4 + t, "hand_y": 0.5 * t - 0.2, "hand_z": np.full(n, 0.9), "hand_yaw": -0.2 * t,
+    })
+
+
+def test_recorded_csv_round_trip(tmp_path):
+    frame = _frame()
+    path = tmp_path / "walk.csv"
+    frame.to_csv(path, index=False)
+    back = read_recorded_motion(path)
+    assert tuple(back.columns) == MOCAP_COLUMNS
+    np.testing.assert_allclose(back.to_numpy(), frame[list(MOCAP_COLUMNS)].to_numpy())
+
+
+def test_recorded_column_order_and_extra_columns_ok(tmp_path):
+    frame = _frame()
+    frame["extra"] = "x"
+    path = tmp_path / "walk.csv"
+    frame[["extra", *reversed(MOCAP_COLUMNS)]].to_csv(path, index=False)
+    assert tuple(read_recorded_motion(path).columns) == MOCAP_COLUMNS
+
+
+def _assert_error(path, column, excinfo):
+    err = excinfo.value
+    assert str(path) in str(err)
+    assert err.file == str(path)
+    assert err.key == column
+    if column:
+        assert column in str(err)
+
+
+def test_recorded_missing_column(tmp_path):
+    path = tmp_path / "no_hand_z.csv"
+    _frame().drop(columns=["hand_z"]).to_csv(path, index=False)
+    with pytest.raises(ScenarioError, match="missing column") as excinfo:
+        read_recorded_motion(path)
+    _assert_error(path, "hand_z", excinfo)
+
+
+def test_recorded_non_numeric_value(tmp_path):
+    frame = _frame().astype(object)
+    frame.loc[4, "torso_yaw"] = "abc"
+    path = tmp_path / "bad.csv"
+    frame.to_csv(path, index=False)
+    with pytest.raises(ScenarioError, match="line 6") as excinfo:
+        read_recorded_motion(path)
+    _assert_error(path, "torso_yaw", excinfo)
+
+
+def test_recorded_empty_value(tmp_path):
+    frame = _frame()
+    frame.loc[2, "hand_x"] = np.nan
+    path = tmp_path / "hole.csv"
+    frame.to_csv(path, index=False)
+    with pytest.raises(ScenarioError) as excinfo:
+        read_recorded_motion(path)
+    _assert_error(path, "hand_x", excinfo)
+
+
+@pytest.mark.parametrize("bad_t", [0.5, 0.4])  # equal to, then below, the previous sample
+def test_recorded_non_increasing_t(tmp_path, bad_t):
+    frame = _frame()
+    frame.loc[3, "t"] = frame.loc[2, "t"] if bad_t == 0.5 else frame.loc[2, "t"] - 0.05
+    path = tmp_path / "time.csv"
+    frame.to_csv(path, index=False)
+    with pytest.raises(ScenarioError, match="increasing") as excinfo:
+        read_recorded_motion(path)
+    _assert_error(path, "t", excinfo)
+
+
+def test_recorded_single_sample(tmp_path):
+    path = tmp_path / "one.csv"
+    _frame().iloc[:1].to_csv(path, index=False)
+    with pytest.raises(ScenarioError) as excinfo:
+        read_recorded_motion(path)
+    _assert_error(path, "t", excinfo)
+
+
+def test_recorded_missing_file(tmp_path):
+    path = tmp_path / "nope.csv"
+    with pytest.raises(ScenarioError, match="not found") as excinfo:
+        read_recorded_motion(path)
+    _assert_error(path, "", excinfo)
+
+
+def test_recorded_source_resamples_and_shifts(tmp_path):
+    frame = _frame()
+    path = tmp_path / "walk.csv"
+    frame.to_csv(path, index=False)
+    start = np.array([3.0, -1.0, 1.0])
+    src = RecordedSource(RecordedMotion(kind="recorded", file=path), start, rate_hz=100.0)
+    # resampled to 100 Hz from t=0 (the first sample) to the last
+    assert len(src.t) == 101
+    np.testing.assert_allclose(np.diff(src.t), 0.01, atol=1e-12)
+    assert src.duration == pytest.approx(1.0)
+    first = src.at(0.0)
+    np.testing.assert_allclose(first.hand_pos, start, atol=1e-12)
+    shift = start - np.array([1.7, -0.05, 0.9])
+    np.testing.assert_allclose(first.torso_pos, np.array([1.3, 0.15, 1.2]) + shift, atol=1e-12)
+    # linear data: the resampled hand follows the line, and its velocity is the slope
+    mid = src.at(0.5)
+    np.testing.assert_allclose(mid.hand_pos, start + np.array([0.5, 0.25, 0.0]), atol=1e-9)
+    np.testing.assert_allclose(mid.hand_vel, [1.0, 0.5, 0.0], atol=1e-9)
+    assert mid.moving and mid.segment == 0
+    assert mid.torso_yaw == pytest.approx(0.1 * 0.8)
+    assert mid.hand_yaw == pytest.approx(-0.2 * 0.8)
+    end = src.at(5.0)
+    assert not end.moving and end.segment == 1
+    np.testing.assert_allclose(end.hand_vel, 0.0)
+    np.testing.assert_allclose(end.hand_pos, start + np.array([1.0, 0.5, 0.0]), atol=1e-9)
+
+
+def test_recorded_source_unwraps_yaw(tmp_path):
+    frame = _frame(3)
+    frame["hand_yaw"] = [3.0, -3.0, -2.9]  # crosses +-pi: +0.283 rad, not -6 rad
+    path = tmp_path / "yaw.csv"
+    frame.to_csv(path, index=False)
+    src = RecordedSource(RecordedMotion(kind="recorded", file=path), np.zeros(3), rate_hz=100.0)
+    yaw_mid = src.at(0.25).hand_yaw
+    assert 3.0 < yaw_mid < 3.0 + 2 * np.pi - 6.0 + 1e-9
