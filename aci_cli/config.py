@@ -95,8 +95,14 @@ class TranslationGains(Strict):
 
 
 class WBCGains(Strict):
-    K: tuple[NonNegativeFloat, NonNegativeFloat, NonNegativeFloat, NonNegativeFloat, NonNegativeFloat,
-             NonNegativeFloat]
+    K: tuple[
+        NonNegativeFloat,
+        NonNegativeFloat,
+        NonNegativeFloat,
+        NonNegativeFloat,
+        NonNegativeFloat,
+        NonNegativeFloat,
+    ]
     W1: tuple[PositiveFloat, PositiveFloat, PositiveFloat, PositiveFloat, PositiveFloat, PositiveFloat]
     W2: PositiveFloat
     W3_base: NonNegativeFloat

@@ -1,4 +1,4 @@
-"""The simulated partner: a torso that follows the motion source and a dynamic hand pulled by an arm impedance.
+"""The simulated partner: a torso following the motion source, a dynamic hand pulled by an arm impedance.
 
 Arm force on the hand (world frame), saturated to ``max_force_n`` in magnitude::
 
@@ -109,7 +109,9 @@ class Partner:
         """Physics-rate: the arm impedance force and torque on the hand, plus its own weight carried."""
         arm = self.cfg.arm
         pos, orn, lin, ang = self.hand.state()
-        force = arm.stiffness_n_m * (self._x_int - pos) + arm.damping_n_s_m * (self._v_int - lin) + self.f_load
+        force = (
+            arm.stiffness_n_m * (self._x_int - pos) + arm.damping_n_s_m * (self._v_int - lin) + self.f_load
+        )
         self.force = _saturate(force, arm.max_force_n)
         R = np.array(pb.getMatrixFromQuaternion(orn)).reshape(3, 3)
         torque = arm.rot_stiffness_nm_rad * _rotation_log(self._R_int @ R.T) - arm.rot_damping_nms_rad * ang

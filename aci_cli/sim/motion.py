@@ -31,8 +31,8 @@ class Intention:
     hand_pos: np.ndarray
     hand_yaw: float
     hand_vel: np.ndarray  # d hand_pos / d tau
-    segment: int          # -1 before the first sub-movement, n after the last
-    moving: bool          # inside a sub-movement (not a pause)
+    segment: int  # -1 before the first sub-movement, n after the last
+    moving: bool  # inside a sub-movement (not a pause)
 
 
 class MotionSource(ABC):
@@ -51,7 +51,9 @@ def _min_jerk(x: float) -> tuple[float, float]:
 
 
 class ScriptedSource(MotionSource):
-    def __init__(self, cfg: ScriptedMotion, torso_pos0: np.ndarray, torso_yaw0: float, torso_to_hand: np.ndarray):
+    def __init__(
+        self, cfg: ScriptedMotion, torso_pos0: np.ndarray, torso_yaw0: float, torso_to_hand: np.ndarray
+    ):
         self.torso_pos0 = np.asarray(torso_pos0, float)
         self.yaw = torso_yaw0
         c, s = np.cos(torso_yaw0), np.sin(torso_yaw0)
@@ -93,7 +95,7 @@ class ScriptedSource(MotionSource):
 
 
 def read_recorded_motion(path: str | Path) -> pd.DataFrame:
-    """Read and check a recorded-motion CSV; raise ScenarioError naming the file, the column and the reason."""
+    """Read and check a recorded-motion CSV; a ScenarioError names the file, the column and the reason."""
     path = Path(path)
     if not path.is_file():
         raise ScenarioError(path, "", "recorded motion file not found")
@@ -134,7 +136,9 @@ class RecordedSource(MotionSource):
         self.hand = np.column_stack([col(f"hand_{a}") for a in "xyz"]) + shift
         self.torso_yaw = col("torso_yaw", unwrap=True)
         self.hand_yaw = col("hand_yaw", unwrap=True)
-        self.hand_vel = np.gradient(self.hand, self.t, axis=0) if len(self.t) > 1 else np.zeros_like(self.hand)
+        self.hand_vel = (
+            np.gradient(self.hand, self.t, axis=0) if len(self.t) > 1 else np.zeros_like(self.hand)
+        )
         self.duration = float(self.t[-1])
         self.end_of_motion = self.duration
         self.segment_names = ["recorded"]
@@ -143,5 +147,12 @@ class RecordedSource(MotionSource):
     def at(self, tau: float) -> Intention:
         i = int(np.clip(np.searchsorted(self.t, tau), 0, len(self.t) - 1))
         moving = tau < self.duration
-        return Intention(self.torso[i], float(self.torso_yaw[i]), self.hand[i], float(self.hand_yaw[i]),
-                         self.hand_vel[i] if moving else np.zeros(3), 0 if moving else 1, moving)
+        return Intention(
+            self.torso[i],
+            float(self.torso_yaw[i]),
+            self.hand[i],
+            float(self.hand_yaw[i]),
+            self.hand_vel[i] if moving else np.zeros(3),
+            0 if moving else 1,
+            moving,
+        )

@@ -43,9 +43,12 @@ class Hand:
 
     def push(self, force: np.ndarray, torque: np.ndarray) -> None:
         pos = self.state()[0]
-        pb.applyExternalForce(self.body, self.link, force.tolist(), pos.tolist(), pb.WORLD_FRAME,
-                              physicsClientId=self.client)
-        pb.applyExternalTorque(self.body, self.link, torque.tolist(), pb.WORLD_FRAME, physicsClientId=self.client)
+        pb.applyExternalForce(
+            self.body, self.link, force.tolist(), pos.tolist(), pb.WORLD_FRAME, physicsClientId=self.client
+        )
+        pb.applyExternalTorque(
+            self.body, self.link, torque.tolist(), pb.WORLD_FRAME, physicsClientId=self.client
+        )
 
 
 def _relative_frame(com_pos, com_orn, world_pos, world_orn=(0.0, 0.0, 0.0, 1.0)):
@@ -83,7 +86,9 @@ class SimObject(ABC):
         """World positions of the robot-side and the partner-side grasp markers."""
 
     def positions(self) -> np.ndarray:
-        return np.array([pb.getBasePositionAndOrientation(b, physicsClientId=self.client)[0] for b in self.bodies])
+        return np.array(
+            [pb.getBasePositionAndOrientation(b, physicsClientId=self.client)[0] for b in self.bodies]
+        )
 
     def _ignore_collisions_with(self, body: int) -> None:
         for mine in self.bodies:
@@ -96,8 +101,16 @@ class RigidRodObject(SimObject):
     """The rod and the partner's hand are one multibody (the hand a fixed link at the far end), so
     the partner's grasp is exactly rigid; the tool holds the near end through a fixed constraint."""
 
-    def __init__(self, client: int, cfg: RigidRod, robot_attach, tool_pos: np.ndarray, hand_pos: np.ndarray,
-                 hand_yaw: float, hand_mass: float):
+    def __init__(
+        self,
+        client: int,
+        cfg: RigidRod,
+        robot_attach,
+        tool_pos: np.ndarray,
+        hand_pos: np.ndarray,
+        hand_yaw: float,
+        hand_mass: float,
+    ):
         super().__init__(client)
         axis = hand_pos - tool_pos
         self.length = float(np.linalg.norm(axis))
@@ -107,29 +120,53 @@ class RigidRodObject(SimObject):
         orn = pb.getQuaternionFromEuler([0.0, pitch, yaw])
         half = [self.length / 2, cfg.section_m / 2, cfg.section_m / 2]
         col = pb.createCollisionShape(pb.GEOM_BOX, halfExtents=half, physicsClientId=client)
-        vis = pb.createVisualShape(pb.GEOM_BOX, halfExtents=half, rgbaColor=[0.8, 0.8, 0.85, 1],
-                                   physicsClientId=client)
+        vis = pb.createVisualShape(
+            pb.GEOM_BOX, halfExtents=half, rgbaColor=[0.8, 0.8, 0.85, 1], physicsClientId=client
+        )
         hand_col = pb.createCollisionShape(pb.GEOM_SPHERE, radius=HAND_RADIUS_M, physicsClientId=client)
-        hand_vis = pb.createVisualShape(pb.GEOM_SPHERE, radius=HAND_RADIUS_M, rgbaColor=HAND_RGBA,
-                                        physicsClientId=client)
-        _, hand_orn_in_rod = pb.multiplyTransforms(*pb.invertTransform([0, 0, 0], orn), [0, 0, 0],
-                                                   pb.getQuaternionFromEuler([0.0, 0.0, hand_yaw]))
+        hand_vis = pb.createVisualShape(
+            pb.GEOM_SPHERE, radius=HAND_RADIUS_M, rgbaColor=HAND_RGBA, physicsClientId=client
+        )
+        _, hand_orn_in_rod = pb.multiplyTransforms(
+            *pb.invertTransform([0, 0, 0], orn), [0, 0, 0], pb.getQuaternionFromEuler([0.0, 0.0, hand_yaw])
+        )
         centre = (tool_pos + hand_pos) / 2
         self.rod = pb.createMultiBody(
-            cfg.mass_kg, col, vis, centre.tolist(), orn,
-            linkMasses=[hand_mass], linkCollisionShapeIndices=[hand_col], linkVisualShapeIndices=[hand_vis],
-            linkPositions=[[self.length / 2, 0, 0]], linkOrientations=[hand_orn_in_rod],
-            linkInertialFramePositions=[[0, 0, 0]], linkInertialFrameOrientations=[[0, 0, 0, 1]],
-            linkParentIndices=[0], linkJointTypes=[pb.JOINT_FIXED], linkJointAxis=[[0, 0, 1]],
-            physicsClientId=client)
+            cfg.mass_kg,
+            col,
+            vis,
+            centre.tolist(),
+            orn,
+            linkMasses=[hand_mass],
+            linkCollisionShapeIndices=[hand_col],
+            linkVisualShapeIndices=[hand_vis],
+            linkPositions=[[self.length / 2, 0, 0]],
+            linkOrientations=[hand_orn_in_rod],
+            linkInertialFramePositions=[[0, 0, 0]],
+            linkInertialFrameOrientations=[[0, 0, 0, 1]],
+            linkParentIndices=[0],
+            linkJointTypes=[pb.JOINT_FIXED],
+            linkJointAxis=[[0, 0, 1]],
+            physicsClientId=client,
+        )
         self.bodies = [self.rod]
         self.hand = Hand(client, self.rod, 0)
         robot_body, link, com_pos, com_orn = robot_attach
         self._ignore_collisions_with(robot_body)
         parent_pos, parent_orn = _relative_frame(com_pos, com_orn, centre.tolist(), orn)
         self.tool_constraint = pb.createConstraint(
-            robot_body, link, self.rod, -1, pb.JOINT_FIXED, [0, 0, 0], parent_pos, [0, 0, 0],
-            parent_orn, [0, 0, 0, 1], physicsClientId=client)
+            robot_body,
+            link,
+            self.rod,
+            -1,
+            pb.JOINT_FIXED,
+            [0, 0, 0],
+            parent_pos,
+            [0, 0, 0],
+            parent_orn,
+            [0, 0, 0, 1],
+            physicsClientId=client,
+        )
         pb.changeConstraint(self.tool_constraint, maxForce=1e5, physicsClientId=client)
 
     def force_on_tool(self) -> np.ndarray:
@@ -144,7 +181,7 @@ class RigidRodObject(SimObject):
 
 
 def sag_curve(start: np.ndarray, end: np.ndarray, length: float, n: int) -> np.ndarray:
-    """n+1 points, evenly spaced in arc length, of a parabola hanging from start to end with arc ``length``."""
+    """n+1 points, evenly spaced in arc length, of a parabola of arc ``length`` hanging from start to end."""
     chord = end - start
     span = float(np.linalg.norm(chord))
     if length <= span + 1e-9:
@@ -169,44 +206,93 @@ def sag_curve(start: np.ndarray, end: np.ndarray, length: float, n: int) -> np.n
 
 
 class RopeObject(SimObject):
-    def __init__(self, client: int, cfg: Rope, robot_attach, tool_pos: np.ndarray, hand_pos: np.ndarray,
-                 hand_yaw: float, hand_mass: float):
+    def __init__(
+        self,
+        client: int,
+        cfg: Rope,
+        robot_attach,
+        tool_pos: np.ndarray,
+        hand_pos: np.ndarray,
+        hand_yaw: float,
+        hand_mass: float,
+    ):
         super().__init__(client)
         pts = sag_curve(tool_pos, hand_pos, cfg.length_m, cfg.links)
         seg = cfg.length_m / cfg.links
         self.half = seg / 2
         mass = cfg.mass_kg / cfg.links
-        col = pb.createCollisionShape(pb.GEOM_CAPSULE, radius=cfg.radius_m, height=max(seg - 2 * cfg.radius_m, 1e-3),
-                                      physicsClientId=client)
-        vis = pb.createVisualShape(pb.GEOM_CAPSULE, radius=cfg.radius_m, length=seg,
-                                   rgbaColor=[0.85, 0.7, 0.3, 1], physicsClientId=client)
+        col = pb.createCollisionShape(
+            pb.GEOM_CAPSULE,
+            radius=cfg.radius_m,
+            height=max(seg - 2 * cfg.radius_m, 1e-3),
+            physicsClientId=client,
+        )
+        vis = pb.createVisualShape(
+            pb.GEOM_CAPSULE,
+            radius=cfg.radius_m,
+            length=seg,
+            rgbaColor=[0.85, 0.7, 0.3, 1],
+            physicsClientId=client,
+        )
         for a, b in zip(pts[:-1], pts[1:], strict=True):
-            body = pb.createMultiBody(mass, col, vis, ((a + b) / 2).tolist(), _quat_z_to(b - a),
-                                      physicsClientId=client)
+            body = pb.createMultiBody(
+                mass, col, vis, ((a + b) / 2).tolist(), _quat_z_to(b - a), physicsClientId=client
+            )
             pb.changeDynamics(body, -1, linearDamping=0.3, angularDamping=0.3, physicsClientId=client)
             self.bodies.append(body)
         for i, a in enumerate(self.bodies):
-            for b in self.bodies[i + 1:]:
+            for b in self.bodies[i + 1 :]:
                 pb.setCollisionFilterPair(a, b, -1, -1, 0, physicsClientId=client)
         hand_body = pb.createMultiBody(
-            hand_mass, pb.createCollisionShape(pb.GEOM_SPHERE, radius=HAND_RADIUS_M, physicsClientId=client),
-            pb.createVisualShape(pb.GEOM_SPHERE, radius=HAND_RADIUS_M, rgbaColor=HAND_RGBA, physicsClientId=client),
-            hand_pos.tolist(), pb.getQuaternionFromEuler([0.0, 0.0, hand_yaw]), physicsClientId=client)
+            hand_mass,
+            pb.createCollisionShape(pb.GEOM_SPHERE, radius=HAND_RADIUS_M, physicsClientId=client),
+            pb.createVisualShape(
+                pb.GEOM_SPHERE, radius=HAND_RADIUS_M, rgbaColor=HAND_RGBA, physicsClientId=client
+            ),
+            hand_pos.tolist(),
+            pb.getQuaternionFromEuler([0.0, 0.0, hand_yaw]),
+            physicsClientId=client,
+        )
         self.hand = Hand(client, hand_body)
         robot_body, link, com_pos, com_orn = robot_attach
         self._ignore_collisions_with(robot_body)
         self._ignore_collisions_with(hand_body)
         for a, b in zip(self.bodies[:-1], self.bodies[1:], strict=True):
-            cid = pb.createConstraint(a, -1, b, -1, pb.JOINT_POINT2POINT, [0, 0, 0], [0, 0, self.half],
-                                      [0, 0, -self.half], physicsClientId=client)
+            cid = pb.createConstraint(
+                a,
+                -1,
+                b,
+                -1,
+                pb.JOINT_POINT2POINT,
+                [0, 0, 0],
+                [0, 0, self.half],
+                [0, 0, -self.half],
+                physicsClientId=client,
+            )
             pb.changeConstraint(cid, maxForce=1e4, physicsClientId=client)
         tool_local, _ = _relative_frame(com_pos, com_orn, tool_pos.tolist())
         self.tool_constraint = pb.createConstraint(
-            robot_body, link, self.bodies[0], -1, pb.JOINT_POINT2POINT, [0, 0, 0], tool_local,
-            [0, 0, -self.half], physicsClientId=client)
+            robot_body,
+            link,
+            self.bodies[0],
+            -1,
+            pb.JOINT_POINT2POINT,
+            [0, 0, 0],
+            tool_local,
+            [0, 0, -self.half],
+            physicsClientId=client,
+        )
         self.hand_constraint = pb.createConstraint(
-            self.bodies[-1], -1, hand_body, -1, pb.JOINT_POINT2POINT, [0, 0, 0], [0, 0, self.half],
-            [0, 0, 0], physicsClientId=client)
+            self.bodies[-1],
+            -1,
+            hand_body,
+            -1,
+            pb.JOINT_POINT2POINT,
+            [0, 0, 0],
+            [0, 0, self.half],
+            [0, 0, 0],
+            physicsClientId=client,
+        )
         for cid in (self.tool_constraint, self.hand_constraint):
             pb.changeConstraint(cid, maxForce=1e4, physicsClientId=client)
 
@@ -223,9 +309,17 @@ class RopeObject(SimObject):
         return self._end(self.bodies[0], -1.0), self._end(self.bodies[-1], 1.0)
 
 
-def build_object(client: int, cfg: RigidRod | Rope, robot_attach, tool_pos, hand_pos, hand_yaw: float,
-                 hand_mass: float) -> SimObject:
+def build_object(
+    client: int, cfg: RigidRod | Rope, robot_attach, tool_pos, hand_pos, hand_yaw: float, hand_mass: float
+) -> SimObject:
     """The object from the tool to the partner's grasp, with the partner's hand (``SimObject.hand``)."""
     builders = {"rigid_rod": RigidRodObject, "rope": RopeObject}
-    return builders[cfg.kind](client, cfg, robot_attach, np.asarray(tool_pos, float), np.asarray(hand_pos, float),
-                              hand_yaw, hand_mass)
+    return builders[cfg.kind](
+        client,
+        cfg,
+        robot_attach,
+        np.asarray(tool_pos, float),
+        np.asarray(hand_pos, float),
+        hand_yaw,
+        hand_mass,
+    )

@@ -8,27 +8,52 @@ import pandas as pd
 
 # Columns of RunResult.timeseries (one row per control step, world frame, SI units).
 TIMESERIES_COLUMNS = (
-    "t",                                  # s since the partner's script started
-    "alpha", "zeta",                      # Eq. 4 adaptive index; rotation flag (0 until the rotation unit)
-    "v_ee_x", "v_ee_y", "v_ee_z",         # measured tool linear velocity
-    "v_adm_x", "v_adm_y", "v_adm_z",      # Eq. 3 output
-    "v_h_x", "v_h_y", "v_h_z",            # hand velocity as the MoCap reports it
-    "v_trans_x", "v_trans_y", "v_trans_z",  # Eq. 5 output
-    "f_x", "f_y", "f_z",                  # F/T force after tare and filter (what the controller sees)
-    "base_x", "base_y", "base_yaw",
-    "tool_x", "tool_y", "tool_z",         # measured tool position
-    "x_d_x", "x_d_y", "x_d_z",            # reference position sent to the whole-body controller
-    "hand_x", "hand_y", "hand_z",         # true hand position
-    "hand_vx", "hand_vy", "hand_vz",      # true hand velocity
-    "robot_marker_x", "robot_marker_y", "robot_marker_z",  # grasp markers on the object (D_AM)
-    "human_marker_x", "human_marker_y", "human_marker_z",
-    "human_force_n",                      # magnitude of the partner's arm force on the hand
-    "progress_m",                         # distance the partner's script has advanced
-    "segment",                            # index of the current sub-movement (-1 before, n after the last)
-    "interval",                           # interval label of the current sub-movement (0 when none)
-    "moving",                             # 1 while the partner's script is inside a sub-movement
-    "protective_stop",                    # 1 while a protective stop holds the robot
-    "controller_ms",                      # wall time of the controller step
+    "t",  # s since the partner's script started
+    "alpha",
+    "zeta",  # Eq. 4 adaptive index; rotation flag (0 until the rotation unit)
+    "v_ee_x",
+    "v_ee_y",
+    "v_ee_z",  # measured tool linear velocity
+    "v_adm_x",
+    "v_adm_y",
+    "v_adm_z",  # Eq. 3 output
+    "v_h_x",
+    "v_h_y",
+    "v_h_z",  # hand velocity as the MoCap reports it
+    "v_trans_x",
+    "v_trans_y",
+    "v_trans_z",  # Eq. 5 output
+    "f_x",
+    "f_y",
+    "f_z",  # F/T force after tare and filter (what the controller sees)
+    "base_x",
+    "base_y",
+    "base_yaw",
+    "tool_x",
+    "tool_y",
+    "tool_z",  # measured tool position
+    "x_d_x",
+    "x_d_y",
+    "x_d_z",  # reference position sent to the whole-body controller
+    "hand_x",
+    "hand_y",
+    "hand_z",  # true hand position
+    "hand_vx",
+    "hand_vy",
+    "hand_vz",  # true hand velocity
+    "robot_marker_x",
+    "robot_marker_y",
+    "robot_marker_z",  # grasp markers on the object (D_AM)
+    "human_marker_x",
+    "human_marker_y",
+    "human_marker_z",
+    "human_force_n",  # magnitude of the partner's arm force on the hand
+    "progress_m",  # distance the partner's script has advanced
+    "segment",  # index of the current sub-movement (-1 before, n after the last)
+    "interval",  # interval label of the current sub-movement (0 when none)
+    "moving",  # 1 while the partner's script is inside a sub-movement
+    "protective_stop",  # 1 while a protective stop holds the robot
+    "controller_ms",  # wall time of the controller step
 )
 
 # Columns of RunResult.mocap, the recorded-motion format (so any run can be replayed).

@@ -1,4 +1,4 @@
-"""The simulated Kairos: joints driven in velocity by the whole-body controller, tool pose and twist read back.
+"""The simulated Kairos: joints driven in velocity by the whole-body controller; tool pose and twist.
 
 The URDF's fixed links are merged into their parents for speed, so the tool frame is
 rebuilt from the wrist_3 link frame and the fixed wrist-to-tool placement that
@@ -24,9 +24,9 @@ def quat_to_matrix(quat) -> np.ndarray:
     return np.array(pb.getMatrixFromQuaternion(quat)).reshape(3, 3)
 
 
-POSITION_GAIN = 0.3      # PyBullet's joint servo, on the integral of the commanded velocity
+POSITION_GAIN = 0.3  # PyBullet's joint servo, on the integral of the commanded velocity
 VELOCITY_GAIN = 1.0
-MAX_SERVO_LAG = 0.002    # [rad or m] the integrated reference never leads the joint by more
+MAX_SERVO_LAG = 0.002  # [rad or m] the integrated reference never leads the joint by more
 
 
 class SimRobot:
@@ -46,7 +46,9 @@ class SimRobot:
         self.joints = list(kairos.joint_indices)
         self.wrist_link = kairos.link_index[ARM_JOINTS[-1].replace("_joint", "_link")]
         self._p_wt, self._R_wt = _wrist_to_tool()
-        self.effort = np.array([pb.getJointInfo(self.body, j, physicsClientId=client)[10] for j in self.joints])
+        self.effort = np.array(
+            [pb.getJointInfo(self.body, j, physicsClientId=client)[10] for j in self.joints]
+        )
         for j, qj in zip(self.joints, q0, strict=True):
             pb.resetJointState(self.body, j, float(qj), 0.0, physicsClientId=client)
         for link in range(-1, pb.getNumJoints(self.body, physicsClientId=client)):
@@ -60,9 +62,15 @@ class SimRobot:
         q, _ = self.joint_state()
         self.q_ref = np.clip(self.q_ref + qdot * dt, q - MAX_SERVO_LAG, q + MAX_SERVO_LAG)
         pb.setJointMotorControlArray(
-            self.body, self.joints, pb.POSITION_CONTROL, targetPositions=self.q_ref.tolist(),
-            targetVelocities=qdot.tolist(), forces=self.effort.tolist(), positionGains=self._gains[0],
-            velocityGains=self._gains[1], physicsClientId=self.client,
+            self.body,
+            self.joints,
+            pb.POSITION_CONTROL,
+            targetPositions=self.q_ref.tolist(),
+            targetVelocities=qdot.tolist(),
+            forces=self.effort.tolist(),
+            positionGains=self._gains[0],
+            velocityGains=self._gains[1],
+            physicsClientId=self.client,
         )
 
     def joint_state(self) -> tuple[np.ndarray, np.ndarray]:
@@ -70,8 +78,13 @@ class SimRobot:
         return np.array([s[0] for s in states]), np.array([s[1] for s in states])
 
     def wrist_link_state(self):
-        return pb.getLinkState(self.body, self.wrist_link, computeLinkVelocity=1,
-                               computeForwardKinematics=1, physicsClientId=self.client)
+        return pb.getLinkState(
+            self.body,
+            self.wrist_link,
+            computeLinkVelocity=1,
+            computeForwardKinematics=1,
+            physicsClientId=self.client,
+        )
 
     def tool_state(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """Tool position, rotation, linear and angular velocity, world frame."""

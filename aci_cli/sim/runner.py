@@ -16,7 +16,6 @@ from collections.abc import Callable
 
 import numpy as np
 import pandas as pd
-import pybullet as pb
 
 from ..config import RecordedMotion, Scenario
 from ..control.interface import CollaborativeInterface
@@ -30,10 +29,10 @@ from .robot import SimRobot
 from .sensors import FTSensor, MoCap
 from .world import World
 
-TAIL_S = 1.0                 # simulated time kept after the script completes
-STOP_RESUME_FRACTION = 0.8   # a protective stop ends when the force is below this fraction of the limit ...
-STOP_RESUME_HOLD_S = 0.5     # ... for this long
-FAR_AWAY_M = 50.0            # a body this far from the origin has flown off
+TAIL_S = 1.0  # simulated time kept after the script completes
+STOP_RESUME_FRACTION = 0.8  # a protective stop ends when the force is below this fraction of the limit ...
+STOP_RESUME_HOLD_S = 0.5  # ... for this long
+FAR_AWAY_M = 50.0  # a body this far from the origin has flown off
 COLUMN = {name: i for i, name in enumerate(TIMESERIES_COLUMNS)}
 
 
@@ -57,11 +56,20 @@ class Scene:
         hand_pos0 = tool_pos + axis * scenario.object.grasp_distance_m
         torso_yaw0 = float(np.arctan2(-axis[1], -axis[0]))  # the partner faces the robot
         c, s = np.cos(torso_yaw0), np.sin(torso_yaw0)
-        torso_pos0 = hand_pos0 - np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]]) @ np.array(scenario.human.torso_to_hand_m)
+        torso_pos0 = hand_pos0 - np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]]) @ np.array(
+            scenario.human.torso_to_hand_m
+        )
         self.motion = self._motion_source(torso_pos0, torso_yaw0, hand_pos0)
         start = self.motion.at(0.0)
-        self.object: SimObject = build_object(client, scenario.object, self.robot.attach_point(), tool_pos,
-                                              start.hand_pos, start.hand_yaw, scenario.human.hand_mass_kg)
+        self.object: SimObject = build_object(
+            client,
+            scenario.object,
+            self.robot.attach_point(),
+            tool_pos,
+            start.hand_pos,
+            start.hand_yaw,
+            scenario.human.hand_mass_kg,
+        )
         self.partner = Partner(scenario.human, self.motion, self.object.hand)
 
     def _motion_source(self, torso_pos0, torso_yaw0, hand_pos0) -> MotionSource:
@@ -80,21 +88,27 @@ class Scene:
         q, qd = self.robot.joint_state()
         hand, _, hand_v, _ = self.partner.hand_state()
         bodies = self.object.positions()
-        for name, value in (("robot joint positions", q), ("robot joint velocities", qd), ("hand", hand),
-                            ("object", bodies)):
+        for name, value in (
+            ("robot joint positions", q),
+            ("robot joint velocities", qd),
+            ("hand", hand),
+            ("object", bodies),
+        ):
             if not np.all(np.isfinite(value)):
                 raise SimulationError(f"t={t:.3f} s: {name} became NaN or infinite")
         if np.max(np.abs(bodies)) > FAR_AWAY_M or np.max(np.abs(hand)) > FAR_AWAY_M:
             raise SimulationError(f"t={t:.3f} s: a body flew off (more than {FAR_AWAY_M} m from the origin)")
         if np.linalg.norm(hand_v) > 20.0:
-            raise SimulationError(f"t={t:.3f} s: the partner's hand exploded (speed {np.linalg.norm(hand_v):.1f} m/s)")
+            raise SimulationError(
+                f"t={t:.3f} s: the partner's hand exploded (speed {np.linalg.norm(hand_v):.1f} m/s)"
+            )
 
     def close(self) -> None:
         self.world.close()
 
 
 def _settle(scene: Scene, wbc: WholeBodyController, steps: int, dt: float) -> tuple[np.ndarray, np.ndarray]:
-    """Hold the robot still while the grasp settles; return the mean raw F/T force and arm force at the end."""
+    """Hold the robot while the grasp settles; return the mean raw F/T force and arm force at the end."""
     tool_pos, tool_rot, _, _ = scene.robot.tool_state()
     zero = np.zeros(6)
     raw, arm = [], []
@@ -119,7 +133,9 @@ def _limit_base(qdot: np.ndarray, base_speed: float, yaw_rate: float) -> np.ndar
     return qdot
 
 
-def run(scenario: Scenario, *, gui: bool = False, progress: Callable[[float], None] | None = None) -> RunResult:
+def run(
+    scenario: Scenario, *, gui: bool = False, progress: Callable[[float], None] | None = None
+) -> RunResult:
     """Simulate one co-carry; a SimulationError ends the run with ``RunResult.failure`` set."""
     sim = scenario.sim
     dt = 1.0 / sim.control_hz
@@ -141,8 +157,16 @@ def run(scenario: Scenario, *, gui: bool = False, progress: Callable[[float], No
         scene.close()
 
 
-def _loop(scene: Scene, scenario: Scenario, wbc: WholeBodyController, interface: CollaborativeInterface,
-          ft: FTSensor, mocap: MoCap, progress, wall0: float) -> RunResult:
+def _loop(
+    scene: Scene,
+    scenario: Scenario,
+    wbc: WholeBodyController,
+    interface: CollaborativeInterface,
+    ft: FTSensor,
+    mocap: MoCap,
+    progress,
+    wall0: float,
+) -> RunResult:
     sim, safety = scenario.sim, scenario.safety
     dt = 1.0 / sim.control_hz
     n_steps = round(sim.duration_s * sim.control_hz)
@@ -190,12 +214,25 @@ def _loop(scene: Scene, scenario: Scenario, wbc: WholeBodyController, interface:
         intention = partner.advance(dt, robot_marker, human_marker)
         segment, moving = intention.segment, intention.moving
         if moving and (not prev_moving or segment != prev_segment):
-            events.append({"t": t, "kind": "segment_start", "segment": segment,
-                           "name": motion.segment_names[segment], "interval": motion.segment_intervals[segment]})
+            events.append(
+                {
+                    "t": t,
+                    "kind": "segment_start",
+                    "segment": segment,
+                    "name": motion.segment_names[segment],
+                    "interval": motion.segment_intervals[segment],
+                }
+            )
         if prev_moving and (not moving or segment != prev_segment):
-            events.append({"t": t, "kind": "segment_end", "segment": prev_segment,
-                           "name": motion.segment_names[prev_segment],
-                           "interval": motion.segment_intervals[prev_segment]})
+            events.append(
+                {
+                    "t": t,
+                    "kind": "segment_end",
+                    "segment": prev_segment,
+                    "name": motion.segment_names[prev_segment],
+                    "interval": motion.segment_intervals[prev_segment],
+                }
+            )
         if segment >= n_segments and tail_left is None:
             events.append({"t": t, "kind": "script_complete"})
             tail_left = round(TAIL_S / dt)
@@ -205,18 +242,18 @@ def _loop(scene: Scene, scenario: Scenario, wbc: WholeBodyController, interface:
         row = log[k]
         row[COLUMN["t"]] = t
         row[COLUMN["alpha"]], row[COLUMN["zeta"]] = out.alpha, out.zeta
-        row[COLUMN["v_ee_x"]:COLUMN["v_ee_z"] + 1] = v_ee
-        row[COLUMN["v_adm_x"]:COLUMN["v_adm_z"] + 1] = out.v_adm
-        row[COLUMN["v_h_x"]:COLUMN["v_h_z"] + 1] = sample.v_h
-        row[COLUMN["v_trans_x"]:COLUMN["v_trans_z"] + 1] = out.v_trans
-        row[COLUMN["f_x"]:COLUMN["f_z"] + 1] = f
-        row[COLUMN["base_x"]:COLUMN["base_yaw"] + 1] = q[:N_BASE]
-        row[COLUMN["tool_x"]:COLUMN["tool_z"] + 1] = tool_pos
-        row[COLUMN["x_d_x"]:COLUMN["x_d_z"] + 1] = out.x_d_pos
-        row[COLUMN["hand_x"]:COLUMN["hand_z"] + 1] = hand_pos
-        row[COLUMN["hand_vx"]:COLUMN["hand_vz"] + 1] = hand_v
-        row[COLUMN["robot_marker_x"]:COLUMN["robot_marker_z"] + 1] = robot_marker
-        row[COLUMN["human_marker_x"]:COLUMN["human_marker_z"] + 1] = human_marker
+        row[COLUMN["v_ee_x"] : COLUMN["v_ee_z"] + 1] = v_ee
+        row[COLUMN["v_adm_x"] : COLUMN["v_adm_z"] + 1] = out.v_adm
+        row[COLUMN["v_h_x"] : COLUMN["v_h_z"] + 1] = sample.v_h
+        row[COLUMN["v_trans_x"] : COLUMN["v_trans_z"] + 1] = out.v_trans
+        row[COLUMN["f_x"] : COLUMN["f_z"] + 1] = f
+        row[COLUMN["base_x"] : COLUMN["base_yaw"] + 1] = q[:N_BASE]
+        row[COLUMN["tool_x"] : COLUMN["tool_z"] + 1] = tool_pos
+        row[COLUMN["x_d_x"] : COLUMN["x_d_z"] + 1] = out.x_d_pos
+        row[COLUMN["hand_x"] : COLUMN["hand_z"] + 1] = hand_pos
+        row[COLUMN["hand_vx"] : COLUMN["hand_vz"] + 1] = hand_v
+        row[COLUMN["robot_marker_x"] : COLUMN["robot_marker_z"] + 1] = robot_marker
+        row[COLUMN["human_marker_x"] : COLUMN["human_marker_z"] + 1] = human_marker
         row[COLUMN["human_force_n"]] = float(np.linalg.norm(partner.force))
         row[COLUMN["progress_m"]] = partner.tau
         row[COLUMN["segment"]] = segment

@@ -29,7 +29,11 @@ class FTSensor:
         self.filtered = np.zeros(3)
 
     def read(self, raw: np.ndarray) -> np.ndarray:
-        noisy = raw - self.offset + self.rng.normal(0.0, self.cfg.noise_n, 3) if self.cfg.noise_n else raw - self.offset
+        noisy = (
+            raw - self.offset + self.rng.normal(0.0, self.cfg.noise_n, 3)
+            if self.cfg.noise_n
+            else raw - self.offset
+        )
         self.filtered = self.filtered + self.beta * (noisy - self.filtered)
         return self.filtered
 
@@ -58,7 +62,9 @@ class MoCap:
         self.latest: MoCapSample | None = None
         self.log: list[tuple[float, ...]] = []  # rows of the recorded-motion format
 
-    def observe(self, t: float, torso_pos, torso_yaw: float, hand_pos, hand_yaw: float, hand_vel) -> MoCapSample:
+    def observe(
+        self, t: float, torso_pos, torso_yaw: float, hand_pos, hand_yaw: float, hand_vel
+    ) -> MoCapSample:
         """Offer the true state at time t; returns the sample the controller sees at t."""
         cfg, rng = self.cfg, self.rng
         if t + 1e-12 >= self._next_sample_t:
@@ -86,6 +92,13 @@ class MoCap:
         while self._pending and self._pending[0].t + cfg.latency_s <= t + 1e-12:
             self.latest = self._pending.popleft()
         if self.latest is None:  # nothing delivered yet: the stream starts at rest
-            self.latest = MoCapSample(t, np.asarray(torso_pos, float), torso_yaw, np.asarray(hand_pos, float),
-                                      hand_yaw, np.zeros(3), 0.0)
+            self.latest = MoCapSample(
+                t,
+                np.asarray(torso_pos, float),
+                torso_yaw,
+                np.asarray(hand_pos, float),
+                hand_yaw,
+                np.zeros(3),
+                0.0,
+            )
         return self.latest

@@ -77,7 +77,7 @@ def _cylinder_visual(radius: float, length: float, xyz=(0, 0, 0), rpy=(0, 0, 0))
     geom = f'<geometry><cylinder radius="{radius}" length="{length}"/></geometry>'
     origin = f'<origin xyz="{xyz[0]} {xyz[1]} {xyz[2]}" rpy="{rpy[0]} {rpy[1]} {rpy[2]}"/>'
     return (
-        f"    <visual>{origin}{geom}<material name=\"ur_grey\"/></visual>\n"
+        f'    <visual>{origin}{geom}<material name="ur_grey"/></visual>\n'
         f"    <collision>{origin}{geom}</collision>\n"
     )
 
@@ -86,12 +86,14 @@ def _joint(name, kind, parent, child, xyz=(0, 0, 0), rpy=(0, 0, 0), axis=(0, 0, 
     text = (
         f'  <joint name="{name}" type="{kind}">\n'
         f'    <parent link="{parent}"/><child link="{child}"/>\n'
-        f'    <origin xyz="{xyz[0]:.6g} {xyz[1]:.6g} {xyz[2]:.6g}" rpy="{rpy[0]:.10g} {rpy[1]:.10g} {rpy[2]:.10g}"/>\n'
+        f'    <origin xyz="{xyz[0]:.6g} {xyz[1]:.6g} {xyz[2]:.6g}"'
+        f' rpy="{rpy[0]:.10g} {rpy[1]:.10g} {rpy[2]:.10g}"/>\n'
     )
     if kind != "fixed":
         text += f'    <axis xyz="{axis[0]} {axis[1]} {axis[2]}"/>\n'
         lower, upper, effort, velocity = limit
-        text += f'    <limit lower="{lower:.10g}" upper="{upper:.10g}" effort="{effort}" velocity="{velocity}"/>\n'
+        text += f'    <limit lower="{lower:.10g}" upper="{upper:.10g}"'
+        text += f' effort="{effort}" velocity="{velocity}"/>\n'
     return text + "  </joint>\n"
 
 
@@ -115,36 +117,94 @@ def kairos_urdf() -> str:
         f'    <collision><origin xyz="0 0 {half_h}"/>{box}</collision>\n'
     )
     parts.append(_link("base_link", BASE_MASS, (0, 0, half_h), 0.45, BASE_SIZE[2], base_visual))
-    parts.append(_joint("base_x", "prismatic", "world", "base_x_link", axis=(1, 0, 0), limit=(-50, 50, 2000, BASE_SPEED)))
-    parts.append(_joint("base_y", "prismatic", "base_x_link", "base_y_link", axis=(0, 1, 0), limit=(-50, 50, 2000, BASE_SPEED)))
-    parts.append(_joint("base_yaw", "revolute", "base_y_link", "base_link", limit=(-4 * math.pi, 4 * math.pi, 1000, BASE_YAW_SPEED)))
+    parts.append(
+        _joint(
+            "base_x", "prismatic", "world", "base_x_link", axis=(1, 0, 0), limit=(-50, 50, 2000, BASE_SPEED)
+        )
+    )
+    parts.append(
+        _joint(
+            "base_y",
+            "prismatic",
+            "base_x_link",
+            "base_y_link",
+            axis=(0, 1, 0),
+            limit=(-50, 50, 2000, BASE_SPEED),
+        )
+    )
+    parts.append(
+        _joint(
+            "base_yaw",
+            "revolute",
+            "base_y_link",
+            "base_link",
+            limit=(-4 * math.pi, 4 * math.pi, 1000, BASE_YAW_SPEED),
+        )
+    )
     parts.append(_link("arm_base_link", 1.0, radius=0.075, length=0.05))
     parts.append(_joint("arm_mount", "fixed", "base_link", "arm_base_link", xyz=ARM_MOUNT_XYZ))
 
     # Joint i turns link i about its z; the DH transform of link i places joint i+1.
     parent = "arm_base_link"
     origin = ((0.0, 0.0, 0.0), (0.0, 0.0, 0.0))
-    link_names = ("shoulder_link", "upper_arm_link", "forearm_link", "wrist_1_link", "wrist_2_link", "wrist_3_link")
-    for i, (joint, link) in enumerate(zip(UR16E_JOINTS, link_names)):
-        limit = (-UR16E_POSITION_LIMIT[i], UR16E_POSITION_LIMIT[i], UR16E_EFFORT_LIMIT[i], UR16E_VELOCITY_LIMIT[i])
+    link_names = (
+        "shoulder_link",
+        "upper_arm_link",
+        "forearm_link",
+        "wrist_1_link",
+        "wrist_2_link",
+        "wrist_3_link",
+    )
+    for i, (joint, link) in enumerate(zip(UR16E_JOINTS, link_names, strict=True)):
+        limit = (
+            -UR16E_POSITION_LIMIT[i],
+            UR16E_POSITION_LIMIT[i],
+            UR16E_EFFORT_LIMIT[i],
+            UR16E_VELOCITY_LIMIT[i],
+        )
         parts.append(_joint(joint, "revolute", parent, link, xyz=origin[0], rpy=origin[1], limit=limit))
         a, d = UR16E_A[i], UR16E_D[i]
-        visual = _cylinder_visual(0.06 if i < 3 else 0.045, max(abs(a), abs(d), 0.1), xyz=(a / 2, 0, d / 2),
-                                  rpy=(0, math.pi / 2, 0) if abs(a) > abs(d) else (0, 0, 0))
-        parts.append(_link(link, UR16E_MASS[i], _dh_to_joint_frame(UR16E_COM[i], a, d, UR16E_ALPHA[i]), 0.06,
-                           max(abs(a), abs(d), 0.1), visual))
+        visual = _cylinder_visual(
+            0.06 if i < 3 else 0.045,
+            max(abs(a), abs(d), 0.1),
+            xyz=(a / 2, 0, d / 2),
+            rpy=(0, math.pi / 2, 0) if abs(a) > abs(d) else (0, 0, 0),
+        )
+        parts.append(
+            _link(
+                link,
+                UR16E_MASS[i],
+                _dh_to_joint_frame(UR16E_COM[i], a, d, UR16E_ALPHA[i]),
+                0.06,
+                max(abs(a), abs(d), 0.1),
+                visual,
+            )
+        )
         # Frame i+1 seen from frame i: Tz(d) Tx(a) Rx(alpha).
         child = f"{link}_dh"
         parts.append(_link(child, 0.001, radius=0.01, length=0.01))
-        parts.append(_joint(f"{link}_dh_joint", "fixed", link, child, xyz=(a, 0.0, d), rpy=(UR16E_ALPHA[i], 0.0, 0.0)))
+        parts.append(
+            _joint(f"{link}_dh_joint", "fixed", link, child, xyz=(a, 0.0, d), rpy=(UR16E_ALPHA[i], 0.0, 0.0))
+        )
         parent = child
     parts.append(_joint("flange_joint", "fixed", parent, "flange"))
     parts.append(_link("flange", 0.001, radius=0.01, length=0.01))
     ft_visual = _cylinder_visual(0.04, FT_SENSOR_THICKNESS, xyz=(0, 0, FT_SENSOR_THICKNESS / 2))
     parts.append(_joint("ft_sensor_joint", "fixed", "flange", "ft_sensor_link"))
-    parts.append(_link("ft_sensor_link", FT_SENSOR_MASS, (0, 0, FT_SENSOR_THICKNESS / 2), 0.04, FT_SENSOR_THICKNESS, ft_visual))
+    parts.append(
+        _link(
+            "ft_sensor_link",
+            FT_SENSOR_MASS,
+            (0, 0, FT_SENSOR_THICKNESS / 2),
+            0.04,
+            FT_SENSOR_THICKNESS,
+            ft_visual,
+        )
+    )
     tool_len = TOOL_OFFSET - FT_SENSOR_THICKNESS
-    tool_visual = _cylinder_visual(0.035, tool_len, xyz=(0, 0, -tool_len / 2)).replace("ur_grey", "tool_orange")
+    tool_visual = _cylinder_visual(0.035, tool_len, xyz=(0, 0, -tool_len / 2)).replace(
+        "ur_grey", "tool_orange"
+    )
     parts.append(_joint("tool_joint", "fixed", "ft_sensor_link", "tool_link", xyz=(0, 0, TOOL_OFFSET)))
     parts.append(_link("tool_link", TOOL_MASS, (0, 0, -tool_len / 2), 0.035, tool_len, tool_visual))
     parts.append("</robot>\n")
