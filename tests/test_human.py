@@ -1,0 +1,169 @@
+"""The partner in real PyBullet: a blocked hand stalls the script with the arm force saturated; a free
+hand follows the script at its pace and tracks the intention within the tolerance."""
+
+from __future__ import annotations
+
+import numpy as np
+import pybullet as pb
+import pytest
+import yaml
+
+from aci_cli.config import DEFAULTS_PATH, HumanConfig, RigidRod, ScriptedMotion
+from aci_cli.sim.human import RATE_TIME_CONSTANT_S, Partner
+from aci_cli.sim.motion import ScriptedSource
+from aci_cli.sim.objects import HAND_RADIUS_M, Hand, build_object
+from aci_cli.sim.world import World
+
+PHYSICS_HZ, CONTROL_HZ = 1000.0, 500.0
+DT = 1.0 / CONTROL_HZ
+SUBSTEPS = round(PHYSICS_HZ / CONTROL_HZ)
+TORSO_TO_HAND = np.array([0.45, -0.20, -0.35])
+START_PAUSE = 0.5
+SEGMENTS = [  # (direction, distance, speed, pause)
+    ([1, 0, 0], 0.3, 0.15, 0.3),
+    ([0, 1, 0], 0.2, 0.15, 0.3),
+    ([0, 0, 1], 0.15, 0.1, 0.2),
+]
+
+
+def _human(**arm) -> HumanConfig:
+    data = yaml.safe_load(DEFAULTS_PATH.read_text(encoding="utf-8"))["human"]
+    data["arm"].update(arm)
+    data["motion"] = {"kind": "scripted", "start_pause_s": START_PAUSE, "segments": [
+        {"name": f"s{i}", "direction": d, "distance_m": dist, "speed_mps": v, "pause_s": p}
+        for i, (d, dist, v, p) in enumerate(SEGMENTS)]}
+    return HumanConfig.model_validate(data)
+
+
+def _source(cfg: HumanConfig, hand_pos0: np.ndarray) -> ScriptedSource:
+    yaw = np.pi  # the partner faces -x, toward the robot
+    c, s = np.cos(yaw), np.sin(yaw)
+    torso0 = hand_pos0 - np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]]) @ TORSO_TO_HAND
+    assert isinstance(cfg.motion, ScriptedMotion)
+    return ScriptedSource(cfg.motion, torso0, yaw, TORSO_TO_HAND)
+
+
+@pytest.fixture
+def world():
+    with World(PHYSICS_HZ) as w:
+        yield w
+
+
+def _run(world: World, partner: Partner, markers, seconds: float) -> list[dict]:
+    """The runner's partner loop: the script at the control rate, the arm force at every physics step."""
+    log = []
+    for k in range(round(seconds * CONTROL_HZ)):
+        robot_marker, human_marker = markers()
+        partner.advance(DT, robot_marker, human_marker)
+        for _ in range(SUBSTEPS):
+            partner.apply_forces()
+            world.step()
+        pos = partner.hand_state()[0]
+        log.append({"t": (k + 1) * DT, "tau": partner.tau, "stalled": partner.stalled, "rate": partner.rate,
+                    "force": np.linalg.norm(partner.force), "hand": pos, "x_int": partner._x_int.copy(),
+                    "lag": float(np.linalg.norm(partner._x_int - pos)), "segment": partner.intention.segment})
+    return log
+
+
+def _settle(world: World, partner: Partner, markers, seconds: float = 0.3) -> None:
+    forces = []
+    for _ in range(round(seconds * CONTROL_HZ)):
+        for _ in range(SUBSTEPS):
+            partner.apply_forces()
+            world.step()
+        forces.append(partner.force.copy())
+    robot_marker, human_marker = markers()
+    partner.begin(robot_marker, human_marker, np.mean(forces[len(forces) // 2:], axis=0))
+
+
+def test_blocked_hand_stalls_with_saturated_force(world):
+    cfg = _human(max_force_n=20.0)
+    tool = np.array([0.0, 0.0, 1.0])
+    hand0 = tool + np.array([1.0, 0.0, 0.0])
+    anchor = pb.createMultiBody(0.0, -1, -1, tool.tolist(), physicsClientId=world.client)
+    source = _source(cfg, hand0)
+    start = source.at(0.0)
+    np.testing.assert_allclose(start.hand_pos, hand0, atol=1e-12)
+    rod = build_object(world.client, RigidRod(kind="rigid_rod"), (anchor, -1, tool.tolist(), (0, 0, 0, 1)),
+                       tool, start.hand_pos, start.hand_yaw, cfg.hand_mass_kg)
+    partner = Partner(cfg, source, rod.hand)
+    _settle(world, partner, rod.markers)
+    log = _run(world, partner, rod.markers, 3.0)
+    # the hand does not move ...
+    assert max(np.linalg.norm(row["hand"] - hand0) for row in log) < 2e-3
+    # ... so the script stops inside the first sub-movement, well short of its end (0.5 + 2 s)
+    stalled_at = next(row["t"] for row in log if row["stalled"])
+    assert START_PAUSE < stalled_at < START_PAUSE + 1.0
+    tail = [row for row in log if row["t"] > 2.0]
+    assert all(row["stalled"] for row in tail)
+    assert tail[-1]["tau"] - tail[0]["tau"] < 1e-3  # tau no longer advances
+    assert tail[-1]["rate"] < 1e-2
+    assert tail[-1]["tau"] < START_PAUSE + 1.0
+    assert all(row["segment"] == 0 for row in tail)
+    # the intention is ahead of the blocked hand by more than the tolerance, the arm force saturated
+    assert all(row["lag"] > cfg.hand_lag_tolerance_m for row in tail)
+    for row in tail:
+        assert row["force"] == pytest.approx(cfg.arm.max_force_n, rel=1e-9)
+    # and it pushes the rod along the script's direction (+x)
+    assert partner.force[0] > 0.9 * cfg.arm.max_force_n
+
+
+def _free_hand(world: World, cfg: HumanConfig, pos: np.ndarray) -> Hand:
+    col = pb.createCollisionShape(pb.GEOM_SPHERE, radius=HAND_RADIUS_M, physicsClientId=world.client)
+    body = pb.createMultiBody(cfg.hand_mass_kg, col, -1, pos.tolist(), physicsClientId=world.client)
+    return Hand(world.client, body)
+
+
+def test_free_hand_follows_the_script_at_its_pace(world):
+    cfg = _human()
+    hand0 = np.array([1.0, 0.0, 1.0])
+    source = _source(cfg, hand0)
+    hand = _free_hand(world, cfg, source.at(0.0).hand_pos)
+    partner = Partner(cfg, source, hand)
+
+    def markers():
+        pos = hand.state()[0]
+        return pos, pos  # nothing between robot and hand: never out of line
+
+    _settle(world, partner, markers)
+    # the hand holds its own weight (gravity on, no support): it stays at the grasp
+    np.testing.assert_allclose(hand.state()[0], hand0, atol=2e-3)
+    duration = source.duration
+    log = _run(world, partner, markers, duration + 0.5)
+    assert not any(row["stalled"] for row in log)
+    assert max(row["lag"] for row in log) < cfg.hand_lag_tolerance_m
+    # the script advances at the scripted pace: rate ~ 1, tau behind t only by the start-up of the rate
+    late = [row for row in log if row["t"] > 1.0]
+    assert min(row["rate"] for row in late) > 0.99
+    taus = np.array([row["tau"] for row in log])
+    ts = np.array([row["t"] for row in log])
+    assert ts[-1] - taus[-1] == pytest.approx(RATE_TIME_CONSTANT_S, abs=0.02)
+    assert log[-1]["segment"] == len(SEGMENTS)
+    # the hand reached the end of the script: the sum of the displacements
+    end = hand0 + sum(np.array(d, float) * dist for d, dist, _, _ in SEGMENTS)
+    np.testing.assert_allclose(log[-1]["hand"], end, atol=0.01)
+    # and tracked the intention all along (the intention is where the script says, from the settled start)
+    for row in log[::25]:
+        intended = source.at(row["tau"]).hand_pos + partner.motion_offset
+        np.testing.assert_allclose(row["x_int"], intended, atol=1e-12)
+        assert np.linalg.norm(row["hand"] - row["x_int"]) < cfg.hand_lag_tolerance_m
+
+
+def test_object_misalignment_stalls_even_with_free_hand(world):
+    cfg = _human()
+    hand0 = np.array([1.0, 0.0, 1.0])
+    source = _source(cfg, hand0)
+    hand = _free_hand(world, cfg, source.at(0.0).hand_pos)
+    partner = Partner(cfg, source, hand)
+    robot_marker = np.array([0.0, 0.0, 1.0])
+
+    def markers():  # the robot's end of the object stays put while the hand moves
+        return robot_marker, hand.state()[0]
+
+    _settle(world, partner, markers)
+    log = _run(world, partner, markers, 3.0)
+    assert log[-1]["stalled"]
+    moved = np.linalg.norm(log[-1]["hand"] - hand0)
+    # stopped once the hand had carried the object out of line by the tolerance
+    assert cfg.object_lag_tolerance_m * 0.9 < moved < cfg.object_lag_tolerance_m + 0.05
+    assert log[-1]["tau"] - log[-200]["tau"] < 1e-3
