@@ -333,7 +333,7 @@ def demo(
 
 @bench_app.command("wbc")
 def bench_wbc_command(
-    steps: Annotated[int, typer.Option("--steps", "-n", min=1, help="Controller steps to time.")] = 2000,
+    steps: Annotated[int, typer.Option("--steps", "-n", min=1, help="Controller steps to time.")] = 5000,
     as_json: Annotated[bool, typer.Option("--json", help="Print JSON.")] = False,
 ) -> None:
     """Time the whole-body controller step (median, p99) against its baseline."""

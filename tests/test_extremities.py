@@ -1,0 +1,65 @@
+"""The extremities experiment (Section V), from real closed-loop runs of the two scenarios.
+
+The paper's outcomes must come out of the simulation: a haptic controller follows a rigid
+rod but not a slack rope, a motion mirror follows the rope but not the rod, and ACI follows
+both, with alpha near 0 on the rod and near 1 on the rope.
+"""
+
+from functools import cache
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from aci_cli.analysis.metrics import compute_metrics
+from aci_cli.config import load
+from aci_cli.sim.runner import run
+
+SCENARIOS = Path(__file__).resolve().parents[1] / "scenarios"
+
+
+@cache
+def outcome(scenario: str, controller: str) -> dict:
+    sc = load(SCENARIOS / f"extremities_{scenario}.yaml", [f"controller.kind={controller}"])
+    result = run(sc)
+    assert result.failure is None, result.failure
+    metrics = compute_metrics(result, sc)
+    tool = result.timeseries[["tool_x", "tool_y", "tool_z"]].to_numpy()
+    metrics["travel_m"] = float(np.max(np.linalg.norm(tool - tool[0], axis=1)))
+    metrics["partner_force_max_n"] = float(result.timeseries["human_force_n"].max())
+    metrics["max_force_n"] = sc.human.arm.max_force_n
+    return metrics
+
+
+def test_rigid_rod_admittance_completes():
+    m = outcome("rigid_rod", "admittance")
+    assert m["completed"]
+    assert m["travel_m"] > 0.4
+
+
+def test_rigid_rod_teleop_fails_with_the_partner_straining():
+    m = outcome("rigid_rod", "teleop")
+    assert not m["completed"]
+    assert m["partner_force_max_n"] == pytest.approx(m["max_force_n"], rel=0.02)
+
+
+def test_rigid_rod_aci_completes_as_admittance():
+    m = outcome("rigid_rod", "aci")
+    assert m["completed"]
+    assert m["alpha_mean"] < 0.15
+
+
+def test_rope_admittance_does_not_complete():
+    m = outcome("rope", "admittance")
+    assert not m["completed"]
+    assert m["travel_m"] < 0.1  # the robot barely moves: the slack rope gives no haptic cue
+
+
+def test_rope_teleop_completes():
+    assert outcome("rope", "teleop")["completed"]
+
+
+def test_rope_aci_completes_as_teleop():
+    m = outcome("rope", "aci")
+    assert m["completed"]
+    assert m["alpha_mean"] > 0.8
