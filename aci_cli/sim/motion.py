@@ -145,7 +145,8 @@ class RecordedSource(MotionSource):
         self.segment_intervals = [None]
 
     def at(self, tau: float) -> Intention:
-        i = int(np.clip(np.searchsorted(self.t, tau), 0, len(self.t) - 1))
+        # The last sample at or before tau holds until the next one.
+        i = int(np.clip(np.searchsorted(self.t, tau, side="right") - 1, 0, len(self.t) - 1))
         moving = tau < self.duration
         return Intention(
             self.torso[i],
