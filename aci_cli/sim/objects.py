@@ -57,6 +57,15 @@ def _relative_frame(com_pos, com_orn, world_pos, world_orn=(0.0, 0.0, 0.0, 1.0))
     return pb.multiplyTransforms(inv_pos, inv_orn, world_pos, world_orn)
 
 
+def _hand_shapes(client: int) -> tuple[int, int]:
+    """Collision and visual shapes of the partner's hand (a sphere)."""
+    col = pb.createCollisionShape(pb.GEOM_SPHERE, radius=HAND_RADIUS_M, physicsClientId=client)
+    vis = pb.createVisualShape(
+        pb.GEOM_SPHERE, radius=HAND_RADIUS_M, rgbaColor=HAND_RGBA, physicsClientId=client
+    )
+    return col, vis
+
+
 def _quat_z_to(direction: np.ndarray) -> tuple[float, float, float, float]:
     """The shortest rotation taking +z onto ``direction`` (capsules and cylinders lie along z)."""
     z = np.array([0.0, 0.0, 1.0])
@@ -123,10 +132,7 @@ class RigidRodObject(SimObject):
         vis = pb.createVisualShape(
             pb.GEOM_BOX, halfExtents=half, rgbaColor=[0.8, 0.8, 0.85, 1], physicsClientId=client
         )
-        hand_col = pb.createCollisionShape(pb.GEOM_SPHERE, radius=HAND_RADIUS_M, physicsClientId=client)
-        hand_vis = pb.createVisualShape(
-            pb.GEOM_SPHERE, radius=HAND_RADIUS_M, rgbaColor=HAND_RGBA, physicsClientId=client
-        )
+        hand_col, hand_vis = _hand_shapes(client)
         _, hand_orn_in_rod = pb.multiplyTransforms(
             *pb.invertTransform([0, 0, 0], orn), [0, 0, 0], pb.getQuaternionFromEuler([0.0, 0.0, hand_yaw])
         )
@@ -245,10 +251,7 @@ class RopeObject(SimObject):
                 pb.setCollisionFilterPair(a, b, -1, -1, 0, physicsClientId=client)
         hand_body = pb.createMultiBody(
             hand_mass,
-            pb.createCollisionShape(pb.GEOM_SPHERE, radius=HAND_RADIUS_M, physicsClientId=client),
-            pb.createVisualShape(
-                pb.GEOM_SPHERE, radius=HAND_RADIUS_M, rgbaColor=HAND_RGBA, physicsClientId=client
-            ),
+            *_hand_shapes(client),
             hand_pos.tolist(),
             pb.getQuaternionFromEuler([0.0, 0.0, hand_yaw]),
             physicsClientId=client,

@@ -133,6 +133,16 @@ def _limit_base(qdot: np.ndarray, base_speed: float, yaw_rate: float) -> np.ndar
     return qdot
 
 
+def _segment_event(t: float, kind: str, segment: int, motion: MotionSource) -> dict:
+    return {
+        "t": t,
+        "kind": kind,
+        "segment": segment,
+        "name": motion.segment_names[segment],
+        "interval": motion.segment_intervals[segment],
+    }
+
+
 def run(
     scenario: Scenario, *, gui: bool = False, progress: Callable[[float], None] | None = None
 ) -> RunResult:
@@ -214,25 +224,9 @@ def _loop(
         intention = partner.advance(dt, robot_marker, human_marker)
         segment, moving = intention.segment, intention.moving
         if moving and (not prev_moving or segment != prev_segment):
-            events.append(
-                {
-                    "t": t,
-                    "kind": "segment_start",
-                    "segment": segment,
-                    "name": motion.segment_names[segment],
-                    "interval": motion.segment_intervals[segment],
-                }
-            )
+            events.append(_segment_event(t, "segment_start", segment, motion))
         if prev_moving and (not moving or segment != prev_segment):
-            events.append(
-                {
-                    "t": t,
-                    "kind": "segment_end",
-                    "segment": prev_segment,
-                    "name": motion.segment_names[prev_segment],
-                    "interval": motion.segment_intervals[prev_segment],
-                }
-            )
+            events.append(_segment_event(t, "segment_end", prev_segment, motion))
         if segment >= n_segments and tail_left is None:
             events.append({"t": t, "kind": "script_complete"})
             tail_left = round(TAIL_S / dt)
