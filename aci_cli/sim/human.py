@@ -22,17 +22,12 @@ import numpy as np
 import pybullet as pb
 
 from ..config import HumanConfig
-from .motion import Intention, MotionSource
+from .motion import Intention, MotionSource, yaw_matrix
 from .objects import Hand
 
 RATE_TIME_CONSTANT_S = 0.15  # how quickly a person stops or starts when the robot lags or catches up
 RESUME_FRACTION = 0.6
 GRAVITY = np.array([0.0, 0.0, -9.81])
-
-
-def _yaw_matrix(yaw: float) -> np.ndarray:
-    c, s = np.cos(yaw), np.sin(yaw)
-    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
 
 
 def _rotation_log(R: np.ndarray) -> np.ndarray:
@@ -62,7 +57,7 @@ class Partner:
         self.motion_offset = np.zeros(3)  # where the hand settled, relative to the script's start
         self._x_int = self.intention.hand_pos.copy()
         self._v_int = np.zeros(3)
-        self._R_int = _yaw_matrix(self.intention.hand_yaw)
+        self._R_int = yaw_matrix(self.intention.hand_yaw)
 
     # --- state ------------------------------------------------------------------------------
 
@@ -102,7 +97,7 @@ class Partner:
         self.intention = self.motion.at(self.tau)
         self._x_int = self.intention.hand_pos + self.motion_offset
         self._v_int = self.rate * self.intention.hand_vel
-        self._R_int = _yaw_matrix(self.intention.hand_yaw)
+        self._R_int = yaw_matrix(self.intention.hand_yaw)
         return self.intention
 
     def apply_forces(self) -> None:

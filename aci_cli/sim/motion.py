@@ -44,6 +44,12 @@ class MotionSource(ABC):
     def at(self, tau: float) -> Intention: ...
 
 
+def yaw_matrix(yaw: float) -> np.ndarray:
+    """Rotation about the world z axis by ``yaw``."""
+    c, s = np.cos(yaw), np.sin(yaw)
+    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+
+
 def _min_jerk(x: float) -> tuple[float, float]:
     """Position and velocity (per unit of x) of the minimum-jerk profile 10x^3 - 15x^4 + 6x^5."""
     x = min(max(x, 0.0), 1.0)
@@ -56,8 +62,7 @@ class ScriptedSource(MotionSource):
     ):
         self.torso_pos0 = np.asarray(torso_pos0, float)
         self.yaw = torso_yaw0
-        c, s = np.cos(torso_yaw0), np.sin(torso_yaw0)
-        self.hand_offset = np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]]) @ np.asarray(torso_to_hand, float)
+        self.hand_offset = yaw_matrix(torso_yaw0) @ np.asarray(torso_to_hand, float)
         self.segment_names = [seg.name for seg in cfg.segments]
         self.segment_intervals = [seg.interval for seg in cfg.segments]
         # Timeline rows: (start, move duration, displacement, offset at the start).

@@ -22,7 +22,7 @@ from ..control.interface import CollaborativeInterface
 from ..control.wbc import WholeBodyController
 from ..robot.kairos import N_BASE, default_configuration
 from .human import Partner
-from .motion import MotionSource, RecordedSource, ScriptedSource
+from .motion import MotionSource, RecordedSource, ScriptedSource, yaw_matrix
 from .objects import SimObject, build_object
 from .result import MOCAP_COLUMNS, TIMESERIES_COLUMNS, RunResult
 from .robot import SimRobot
@@ -55,10 +55,7 @@ class Scene:
         axis /= np.linalg.norm(axis)
         hand_pos0 = tool_pos + axis * scenario.object.grasp_distance_m
         torso_yaw0 = float(np.arctan2(-axis[1], -axis[0]))  # the partner faces the robot
-        c, s = np.cos(torso_yaw0), np.sin(torso_yaw0)
-        torso_pos0 = hand_pos0 - np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]]) @ np.array(
-            scenario.human.torso_to_hand_m
-        )
+        torso_pos0 = hand_pos0 - yaw_matrix(torso_yaw0) @ np.array(scenario.human.torso_to_hand_m)
         self.motion = self._motion_source(torso_pos0, torso_yaw0, hand_pos0)
         start = self.motion.at(0.0)
         self.object: SimObject = build_object(
