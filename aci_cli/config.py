@@ -206,7 +206,6 @@ class MoCapConfig(Strict):
     rate_hz: PositiveFloat
     latency_s: NonNegativeFloat
     position_noise_m: NonNegativeFloat
-    velocity_noise_mps: NonNegativeFloat
     velocity_filter_hz: PositiveFloat
     yaw_noise_rad: NonNegativeFloat
 

@@ -39,8 +39,7 @@ sensors:
   mocap:
     rate_hz: 60.0
     latency_s: 0.02
-    position_noise_m: 0.0005
-    velocity_noise_mps: 0.005
+    position_noise_m: 0.0005    # white noise of each position sample; v_h is the filtered rate of the noisy hand
     velocity_filter_hz: 8.0     # the suit's velocity estimate is smoothed (Xsens outputs filtered twists)
     yaw_noise_rad: 0.002
 safety:

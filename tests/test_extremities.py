@@ -9,7 +9,6 @@ from functools import cache
 from pathlib import Path
 
 import numpy as np
-import pytest
 
 from aci_cli.analysis.metrics import compute_metrics
 from aci_cli.config import load
@@ -27,7 +26,7 @@ def outcome(scenario: str, controller: str) -> dict:
     tool = result.timeseries[["tool_x", "tool_y", "tool_z"]].to_numpy()
     metrics["travel_m"] = float(np.max(np.linalg.norm(tool - tool[0], axis=1)))
     metrics["partner_force_max_n"] = float(result.timeseries["human_force_n"].max())
-    metrics["max_force_n"] = sc.human.arm.max_force_n
+    metrics["straining_force_n"] = sc.human.arm.stiffness_n_m * sc.human.hand_lag_tolerance_m
     return metrics
 
 
@@ -38,9 +37,11 @@ def test_rigid_rod_admittance_completes():
 
 
 def test_rigid_rod_teleop_fails_with_the_partner_straining():
+    """The robot stands still while the partner pulls until the script stalls at its lag tolerance."""
     m = outcome("rigid_rod", "teleop")
     assert not m["completed"]
-    assert m["partner_force_max_n"] == pytest.approx(m["max_force_n"], rel=0.02)
+    assert m["travel_m"] < 0.05
+    assert m["partner_force_max_n"] > m["straining_force_n"]
 
 
 def test_rigid_rod_aci_completes_as_admittance():

@@ -66,7 +66,8 @@ def test_admittance_kind_ignores_the_hand():
 
 def test_teleop_kind_mirrors_the_hand_and_still_logs_v_adm():
     aci = CollaborativeInterface(controller("teleop"), DT, P0, np.eye(3))
-    out = aci.step([30.0, 0.0, 0.0], 0.3 * X)
+    for _ in range(20):  # past the still-partner displacement (0.3 m/s x 40 ms = 12 mm)
+        out = aci.step([30.0, 0.0, 0.0], 0.3 * X)
     assert out.alpha == 1.0
     np.testing.assert_array_equal(out.v_trans, 0.3 * X)
     assert out.v_adm[0] > 0.0

@@ -89,10 +89,9 @@ def test_ft_zero_noise_is_deterministic():
 # --- MoCap -----------------------------------------------------------------------------------
 
 
-def _mocap(rate_hz=50.0, latency_s=0.03, pos_noise=0.0, vel_noise=0.0, vel_filter_hz=8.0, yaw_noise=0.0,
-           seed=0):
+def _mocap(rate_hz=50.0, latency_s=0.03, pos_noise=0.0, vel_filter_hz=8.0, yaw_noise=0.0, seed=0):
     cfg = MoCapConfig(rate_hz=rate_hz, latency_s=latency_s, position_noise_m=pos_noise,
-                      velocity_noise_mps=vel_noise, velocity_filter_hz=vel_filter_hz, yaw_noise_rad=yaw_noise)
+                      velocity_filter_hz=vel_filter_hz, yaw_noise_rad=yaw_noise)
     return MoCap(cfg, np.random.default_rng(seed))
 
 
@@ -209,3 +208,16 @@ def test_mocap_noise_has_configured_std():
     np.testing.assert_allclose(log[:, 5:8].std(axis=0), 0.002, rtol=0.05)
     np.testing.assert_allclose(log[:, 5:8].mean(axis=0), 1.0, atol=1e-4)
     assert log[:, 4].std() == pytest.approx(0.01, rel=0.05)
+
+
+def test_integral_of_v_h_tracks_the_hand_estimate_without_random_walk():
+    """A still hand: the integrated v_h stays within the position error; it does not wander."""
+    rate, dt = 50.0, 2e-3  # whole control steps per sample, so the held v_h integrates exactly
+    mocap = _mocap(rate_hz=rate, latency_s=0.0, pos_noise=0.0005, seed=4)
+    hand = np.array([1.0, 0.0, 0.9])
+    integral, worst = np.zeros(3), 0.0
+    for k in range(int(120.0 / dt)):  # two minutes
+        s = mocap.observe(k * dt, hand, 0.0, hand, 0.0, np.zeros(3))
+        integral += s.v_h * dt
+        worst = max(worst, float(np.max(np.abs(integral))))
+    assert worst < 0.003  # a few noise sigmas; white velocity noise of the same size would wander as sqrt(t)

@@ -147,12 +147,26 @@ def test_admittance_mode_passes_v_adm_and_reports_zero():
     assert np.all(alpha == 0.0)
 
 
-def test_teleop_mode_passes_v_h_and_reports_one():
+def test_teleop_mode_passes_v_h_once_the_hand_moves_and_reports_one():
     unit = ObjectTranslation(PAPER, DT, mode="teleop")
     v_h = constant(0.3 * X, N)
     v_trans, alpha = run(unit, constant(0.1 * X, N), v_h)
-    np.testing.assert_array_equal(v_trans, v_h)
-    assert np.all(alpha == 1.0)
+    moving = np.cumsum(v_h[:, 0]) * DT >= PAPER.rest_displacement_m  # the window is still filling
+    assert moving.any() and not moving.all()
+    np.testing.assert_array_equal(v_trans[moving], v_h[moving])
+    assert np.all(alpha[moving] == 1.0)
+    np.testing.assert_array_equal(v_trans[~moving], 0.0)
+    assert np.all(alpha[~moving] == 0.0)
+
+
+def test_teleop_mode_ignores_a_hand_below_the_rest_displacement():
+    """MoCap noise on a still hand is not mirrored: the neutral mirror loop would integrate it."""
+    unit = ObjectTranslation(PAPER, DT, mode="teleop")
+    rng = np.random.default_rng(0)
+    v_h = rng.normal(0.0, 0.01, (N, 3))  # 1 cm/s of noise: well under 5 mm per 0.25 s window
+    v_trans, alpha = run(unit, np.zeros((N, 3)), v_h)
+    np.testing.assert_array_equal(v_trans, 0.0)
+    assert np.all(alpha == 0.0)
 
 
 def test_unknown_mode_names_the_valid_ones():

@@ -61,7 +61,12 @@ class ObjectTranslation:
     arrived the missing ones count as zero (the robot and partner start at rest).
 
     **Baselines** (Sec. V): ``"admittance"`` gives :math:`v_{trans} = v_{adm}` and reports
-    :math:`\alpha = 0`; ``"teleop"`` gives :math:`v_{trans} = v_h` and reports :math:`\alpha = 1`.
+    :math:`\alpha = 0`; ``"teleop"`` gives :math:`v_{trans} = v_h`, reported as :math:`\alpha = 1`,
+    with the same still-partner rule: :math:`v_{trans} = 0` (and :math:`\alpha = 0`) while the
+    hand moved less than ``rest_displacement_m`` over the window. Mirroring a hand that is
+    rigidly tied to the robot is a neutral loop, :math:`v_{ee}(t) = v_h(t - \tau) \approx
+    v_{ee}(t - \tau)`: without the rule any MoCap error becomes a robot velocity that never
+    decays (measured on the rigid rod: the tool wandered 0.6 to 2.3 m in 45 s).
 
     Args:
         gains: ``window_s`` (:math:`W_l` [s]), ``epsilon`` (:math:`\epsilon` [m]) and
@@ -104,7 +109,7 @@ class ObjectTranslation:
         self._sum_adm = np.zeros(3)
         self._sum_h = np.zeros(3)
         self._head = 0
-        self.alpha = 0.0 if self.mode != "teleop" else 1.0
+        self.alpha = 0.0
 
     def _push(self, v_adm: np.ndarray, v_h: np.ndarray) -> None:
         i = self._head
@@ -117,12 +122,14 @@ class ObjectTranslation:
             self._sum_adm = self._buf_adm.sum(axis=0)
             self._sum_h = self._buf_h.sum(axis=0)
 
+    def _partner_still(self) -> bool:
+        return float(np.linalg.norm(self._sum_h)) * self.dt < self.gains.rest_displacement_m
+
     def _adaptive_index(self) -> float:
-        disp_adm, disp_h = self.integrals
-        norm_h = float(np.linalg.norm(disp_h))
-        if norm_h < self.gains.rest_displacement_m:
-            return 0.0  # still partner: force only (see the class docstring)
-        alpha = 1.0 - float(np.linalg.norm(disp_adm)) / (norm_h + self.gains.epsilon)  # Eq. 4
+        if self._partner_still():
+            return 0.0  # force only (see the class docstring)
+        disp_adm, disp_h = (float(np.linalg.norm(d)) for d in self.integrals)
+        alpha = 1.0 - disp_adm / (disp_h + self.gains.epsilon)  # Eq. 4
         return min(1.0, max(0.0, alpha))
 
     def step(self, v_adm: npt.ArrayLike, v_h: npt.ArrayLike) -> tuple[np.ndarray, float]:
@@ -140,9 +147,10 @@ class ObjectTranslation:
         v_h = _vec3("v_h", v_h)
         if self.mode == "admittance":
             return v_adm.copy(), 0.0
-        if self.mode == "teleop":
-            return v_h.copy(), 1.0
         self._push(v_adm, v_h)
+        if self.mode == "teleop":
+            self.alpha = 0.0 if self._partner_still() else 1.0
+            return self.alpha * v_h, self.alpha
         self.alpha = self._adaptive_index()
         v_trans = v_adm + self.alpha * v_h  # Eq. 5
         return v_trans, self.alpha

@@ -2,9 +2,13 @@
 
 - ``FTSensor``: the force the object exerts on the tool, tared at grasp (the object's
   weight share removed), plus Gaussian noise, through a first-order low-pass filter.
-- ``MoCap``: samples torso and hand at ``rate_hz``, adds noise, smooths the hand velocity
-  (first order, ``velocity_filter_hz``), and delivers each sample ``latency_s`` later;
-  between samples the last delivered one holds.
+- ``MoCap``: samples torso and hand at ``rate_hz``, adds noise, and delivers each sample
+  ``latency_s`` later; between samples the last delivered one holds. v_h is the rate of the
+  noisy hand estimate, smoothed at ``velocity_filter_hz``, so the integral of v_h is the
+  estimated displacement and its error stays bounded by the position noise. White noise
+  added to the velocity instead integrates to a random walk, which a suit whose position
+  does not drift cannot produce, and which a mirroring robot follows (measured on the rigid
+  rod with teleop: 0.1-0.4 m in 45 s for 1 mm/s).
 """
 
 from __future__ import annotations
@@ -73,14 +77,12 @@ class MoCap:
             hand = np.asarray(hand_pos, float) + rng.normal(0.0, cfg.position_noise_m, 3)
             t_yaw = torso_yaw + rng.normal(0.0, cfg.yaw_noise_rad)
             h_yaw = hand_yaw + rng.normal(0.0, cfg.yaw_noise_rad)
-            true_hand = np.asarray(hand_pos, float)
-            # The suit's hand velocity is the rate of its (true) hand position, plus noise.
+            # The suit's hand velocity is the rate of its own hand estimate.
             if self._prev_hand is None:
                 raw_v = np.asarray(hand_vel, float)
             else:
-                raw_v = (true_hand - self._prev_hand) / self.period
-            self._prev_hand = true_hand
-            raw_v = raw_v + rng.normal(0.0, cfg.velocity_noise_mps, 3)
+                raw_v = (hand - self._prev_hand) / self.period
+            self._prev_hand = hand
             self._v_h = v_h = self._v_h + self._beta_v * (raw_v - self._v_h)
             rate = 0.0
             if self._prev_torso_yaw is not None:
