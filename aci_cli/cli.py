@@ -51,6 +51,7 @@ RUN_SUMMARY = (
     ("ee_hand_velocity_rms_mps", "v_ee - v_h rms [m/s]"),
     ("human_effort_pct", "human effort [% max]"),
     ("protective_stops", "protective stops"),
+    ("partner_gave_up_s", "partner gave up at [s]"),
     ("real_time_factor", "real-time factor"),
     ("controller_median_ms", "controller median [ms]"),
 )

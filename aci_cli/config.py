@@ -190,6 +190,7 @@ class HumanConfig(Strict):
     arm: ArmImpedance
     hand_lag_tolerance_m: PositiveFloat
     object_lag_tolerance_m: PositiveFloat
+    patience_s: PositiveFloat
     torso_to_hand_m: Vec3
     motion: MotionConfig
 

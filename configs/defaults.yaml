@@ -31,6 +31,7 @@ human:
     max_torque_nm: 6.0
   hand_lag_tolerance_m: 0.05      # the script waits while the hand is this far behind its intended pose
   object_lag_tolerance_m: 0.10    # ... or the robot's end of the object this far out of line
+  patience_s: 10.0                # after waiting this long without a break the partner gives up: the run ends
   torso_to_hand_m: [0.45, -0.20, -0.35]   # hand in the torso frame (x forward, y left, z up)
 sensors:
   ft:

@@ -53,7 +53,7 @@ def test_rigid_rod_aci_completes_as_admittance():
 def test_rope_admittance_does_not_complete():
     m = outcome("rope", "admittance")
     assert not m["completed"]
-    assert m["travel_m"] < 0.1  # the robot barely moves: the slack rope gives no haptic cue
+    assert m["travel_m"] < 0.05  # the robot barely moves: the slack rope gives no haptic cue
 
 
 def test_rope_teleop_completes():

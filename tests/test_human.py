@@ -61,7 +61,8 @@ def _run(world: World, partner: Partner, markers, seconds: float) -> list[dict]:
         pos = partner.hand_state()[0]
         log.append({"t": (k + 1) * DT, "tau": partner.tau, "stalled": partner.stalled, "rate": partner.rate,
                     "force": np.linalg.norm(partner.force), "hand": pos, "x_int": partner._x_int.copy(),
-                    "lag": float(np.linalg.norm(partner._x_int - pos)), "segment": partner.intention.segment})
+                    "lag": float(np.linalg.norm(partner._x_int - pos)), "segment": partner.intention.segment,
+                    "gave_up": partner.gave_up})
     return log
 
 
@@ -167,3 +168,22 @@ def test_object_misalignment_stalls_even_with_free_hand(world):
     # stopped once the hand had carried the object out of line by the tolerance
     assert cfg.object_lag_tolerance_m * 0.9 < moved < cfg.object_lag_tolerance_m + 0.05
     assert log[-1]["tau"] - log[-200]["tau"] < 1e-3
+
+
+def test_partner_gives_up_after_waiting_patience_s_without_a_break(world):
+    cfg = _human().model_copy(update={"patience_s": 1.0})
+    hand0 = np.array([1.0, 0.0, 1.0])
+    source = _source(cfg, hand0)
+    hand = _free_hand(world, cfg, source.at(0.0).hand_pos)
+    partner = Partner(cfg, source, hand)
+    robot_marker = np.array([0.0, 0.0, 1.0])
+
+    def markers():
+        return robot_marker, hand.state()[0]
+
+    _settle(world, partner, markers)
+    log = _run(world, partner, markers, 4.0)
+    first_stall = next(i for i, row in enumerate(log) if row["stalled"])
+    first_give_up = next(i for i, row in enumerate(log) if row["gave_up"])
+    assert (first_give_up - first_stall) * DT == pytest.approx(cfg.patience_s, abs=2 * DT)
+    assert all(row["stalled"] for row in log[first_stall:first_give_up])

@@ -139,6 +139,7 @@ def compute_metrics(result: RunResult, scenario: Scenario) -> dict[str, Any]:
         ``human_effort_pct``: mean partner arm force over the moving rows, in % of
         ``human.arm.max_force_n`` (a simulated stand-in for the paper's %MVC).
         ``protective_stops``: number of ``protective_stop`` events.
+        ``partner_gave_up_s``: when the partner gave up waiting for the robot (null if never).
         ``real_time_factor``, ``sim_s``, ``wall_s``; ``controller_median_ms``.
         ``intervals``: one entry per sub-movement (``segment_start`` to ``segment_end``; an
         unfinished one has ``end_s`` null and runs to the last row) or, when the segments
@@ -164,6 +165,7 @@ def compute_metrics(result: RunResult, scenario: Scenario) -> dict[str, Any]:
     events = result.events
     first_start = _first_event(events, "segment_start")
     complete = _first_event(events, "script_complete")
+    gave_up = _first_event(events, "partner_gave_up")
     t_first = float(ts["t"].iloc[0]) if len(ts) else 0.0
     t_start = float(first_start["t"]) if first_start else t_first
     completed = bool(result.completed and complete is not None and complete["t"] <= scenario.sim.duration_s)
@@ -195,6 +197,7 @@ def compute_metrics(result: RunResult, scenario: Scenario) -> dict[str, Any]:
         "ee_hand_velocity_rms_mps": None if rms is None else math.sqrt(rms),
         "human_effort_pct": stats["human_effort_pct"],
         "protective_stops": sum(1 for e in events if e.get("kind") == "protective_stop"),
+        "partner_gave_up_s": None if gave_up is None else _num(gave_up["t"]),
         "real_time_factor": _num(result.real_time_factor),
         "sim_s": _num(result.sim_s),
         "wall_s": _num(result.wall_s),

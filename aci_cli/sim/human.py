@@ -13,7 +13,8 @@ The script advances at a rate r in [0, 1]: r relaxes toward 0 while the hand lag
 intended pose by more than ``hand_lag_tolerance_m`` or the robot's grasp marker is out
 of line (D_AM integrand) by more than ``object_lag_tolerance_m``, and back toward 1 once
 both are below 60 % of their tolerance. A person waits for the robot: a robot that does
-not follow makes the task slow, or never finished.
+not follow makes the task slow, or never finished. Not forever: after ``patience_s`` of
+waiting without a break the partner gives up (``gave_up``), and the run ends unfinished.
 """
 
 from __future__ import annotations
@@ -50,6 +51,7 @@ class Partner:
         """``hand`` was built with the object, at ``motion.at(0).hand_pos``."""
         self.cfg, self.motion, self.hand = cfg, motion, hand
         self.tau, self.rate, self.stalled = 0.0, 0.0, False
+        self.waited_s = 0.0  # how long the partner has been waiting without a break
         self.intention: Intention = motion.at(0.0)
         self.f_load = np.zeros(3)
         self.force = np.zeros(3)
@@ -74,6 +76,10 @@ class Partner:
         self.motion_offset = pos - self.intention.hand_pos
         self._x_int = pos
 
+    @property
+    def gave_up(self) -> bool:
+        return self.waited_s >= self.cfg.patience_s
+
     def object_misalignment(self, robot_marker: np.ndarray, human_marker: np.ndarray) -> float:
         if self._marker_offset0 is None:
             return 0.0
@@ -91,6 +97,7 @@ class Partner:
             self.stalled = hand_lag > RESUME_FRACTION * h_tol or misaligned > RESUME_FRACTION * o_tol
         else:
             self.stalled = hand_lag > h_tol or misaligned > o_tol
+        self.waited_s = self.waited_s + dt if self.stalled else 0.0
         target = 0.0 if self.stalled else 1.0
         self.rate += (target - self.rate) * min(1.0, dt / RATE_TIME_CONSTANT_S)
         self.tau += self.rate * dt

@@ -227,6 +227,9 @@ def _loop(
         if segment >= n_segments and tail_left is None:
             events.append({"t": t, "kind": "script_complete"})
             tail_left = round(TAIL_S / dt)
+        elif partner.gave_up and tail_left is None:
+            events.append({"t": t, "kind": "partner_gave_up", "segment": segment, "waited_s": partner.waited_s})
+            tail_left = round(TAIL_S / dt)
         prev_segment, prev_moving = segment, moving
         label = motion.segment_intervals[segment] if 0 <= segment < n_segments else None
 
