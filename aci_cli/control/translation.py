@@ -66,7 +66,8 @@ class ObjectTranslation:
     hand moved less than ``rest_displacement_m`` over the window. Mirroring a hand that is
     rigidly tied to the robot is a neutral loop, :math:`v_{ee}(t) = v_h(t - \tau) \approx
     v_{ee}(t - \tau)`: without the rule any MoCap error becomes a robot velocity that never
-    decays (measured on the rigid rod: the tool wandered 0.6 to 2.3 m in 45 s).
+    decays (measured on the rigid rod over 45 s: 7 cm with noise-free sensing, 0.1 to 2.3 m with
+    realistic MoCap errors; with the rule, under 1 mm).
 
     Args:
         gains: ``window_s`` (:math:`W_l` [s]), ``epsilon`` (:math:`\epsilon` [m]) and
