@@ -77,7 +77,52 @@ class Rope(Strict):
         return self
 
 
-ObjectConfig = Annotated[RigidRod | Rope, Field(discriminator="kind")]
+class SoftHandGrasp(Strict):
+    """The robot's compliant soft hand around the bag's end: a 6-DoF spring-damper, tool to bag."""
+
+    stiffness_n_m: PositiveFloat
+    damping_n_s_m: NonNegativeFloat
+    rot_stiffness_nm_rad: PositiveFloat
+    rot_damping_nms_rad: NonNegativeFloat
+
+
+class Bag(Strict):
+    """A bag of packing peanuts: taut (nearly rigid) when pulled along its length, soft when pushed or bent.
+
+    Four equal segments along the length: bend joints at 1/4 and 3/4 (lateral stiffness
+    ``bend_stiffness_nm_rad``; vertical bending and torsion scaled by (height/width)^2, the ratio
+    of the section's second moments), and an axial joint at 1/2 that cannot extend (the fabric is
+    taut at the natural length) and compresses against ``compression_stiffness_n_m`` up to
+    ``max_compression_m``. The robot holds it through ``grasp``, the partner's hand rigidly.
+    """
+
+    kind: Literal["bag"]
+    length_m: PositiveFloat = 0.44
+    width_m: PositiveFloat = 0.095
+    height_m: PositiveFloat = 0.05
+    mass_kg: PositiveFloat
+    bend_stiffness_nm_rad: PositiveFloat
+    bend_damping_nms_rad: NonNegativeFloat
+    compression_stiffness_n_m: PositiveFloat
+    compression_damping_n_s_m: NonNegativeFloat
+    max_compression_m: PositiveFloat
+    grasp: SoftHandGrasp
+
+    @property
+    def grasp_distance_m(self) -> float:
+        return self.length_m
+
+    @model_validator(mode="after")
+    def _compression_shorter_than_a_half(self) -> Bag:
+        if self.max_compression_m >= self.length_m / 2:
+            raise ValueError(
+                f"max_compression_m ({self.max_compression_m}) must be smaller than half of "
+                f"length_m ({self.length_m / 2})"
+            )
+        return self
+
+
+ObjectConfig = Annotated[RigidRod | Rope | Bag, Field(discriminator="kind")]
 
 
 # --- controller ----------------------------------------------------------------------------------
@@ -347,7 +392,7 @@ def apply_override(data: dict[str, Any], assignment: str, source: str = "--set")
 
 def _error_path(loc: tuple[Any, ...]) -> str:
     # Pydantic puts the discriminator tag into loc (object.rigid_rod.length_m); drop it.
-    parts = [str(p) for p in loc if p not in ("rigid_rod", "rope", "scripted", "recorded")]
+    parts = [str(p) for p in loc if p not in ("rigid_rod", "rope", "bag", "scripted", "recorded")]
     return ".".join(parts)
 
 

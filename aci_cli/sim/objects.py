@@ -4,6 +4,7 @@
 - ``rope``: a chain of capsules joined by point-to-point constraints (no bending or
   torsion stiffness), hung with its slack as a sag between the grasps: it transmits
   no force while slack, pulls when taut and never pushes.
+- ``bag``: ``bag.BagObject``, taut when pulled, soft when pushed or bent, in a soft hand.
 
 ``force_on_tool()`` is the force the object exerts on the robot (world frame): what an
 ideal F/T sensor between tool and object reads.
@@ -17,7 +18,7 @@ from dataclasses import dataclass
 import numpy as np
 import pybullet as pb
 
-from ..config import RigidRod, Rope
+from ..config import Bag, RigidRod, Rope
 
 HAND_RADIUS_M = 0.045
 HAND_RGBA = [0.9, 0.75, 0.6, 1]
@@ -89,6 +90,9 @@ class SimObject(ABC):
 
     @abstractmethod
     def force_on_tool(self) -> np.ndarray: ...
+
+    def apply_forces(self) -> None:
+        """Internal spring forces, once per physics step (constraint-only objects have none)."""
 
     @abstractmethod
     def markers(self) -> tuple[np.ndarray, np.ndarray]:
@@ -313,10 +317,18 @@ class RopeObject(SimObject):
 
 
 def build_object(
-    client: int, cfg: RigidRod | Rope, robot_attach, tool_pos, hand_pos, hand_yaw: float, hand_mass: float
+    client: int,
+    cfg: RigidRod | Rope | Bag,
+    robot_attach,
+    tool_pos,
+    hand_pos,
+    hand_yaw: float,
+    hand_mass: float,
 ) -> SimObject:
     """The object from the tool to the partner's grasp, with the partner's hand (``SimObject.hand``)."""
-    builders = {"rigid_rod": RigidRodObject, "rope": RopeObject}
+    from .bag import BagObject  # bag.py builds on this module's SimObject and Hand
+
+    builders = {"rigid_rod": RigidRodObject, "rope": RopeObject, "bag": BagObject}
     return builders[cfg.kind](
         client,
         cfg,

@@ -78,6 +78,7 @@ class Scene:
     def step_physics(self) -> None:
         for _ in range(self.scenario.sim.substeps):
             self.partner.apply_forces()
+            self.object.apply_forces()
             self.world.step()
 
     def check(self, t: float) -> None:

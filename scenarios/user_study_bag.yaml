@@ -1,0 +1,55 @@
+# User study, partially deformable object (Section VI of the paper, Figs. 8-10).
+#
+# The partner and the robot co-carry a bag of packing peanuts (44 x 9.5 x 5 cm), the robot
+# holding one end in a compliant soft hand (the Pisa/IIT SoftHand), the partner the other end.
+# The path of Fig. 8: lower and lift (interval 1), then a square in the horizontal plane:
+# pull (2), sideways to the right (3), push (4), sideways to the left (5).
+#
+# World frame: the robot base at the origin facing +x; the bag runs from the tool toward +x to
+# the partner's hand; the partner stands beyond it facing -x (toward the robot). "Pull" moves
+# the bag away from the robot (+x, the partner walks backward), "push" toward it (-x). The
+# interval names are the participant's actions, so "right" is the participant's right: +y
+# (the robot's left); the square is symmetric, so the choice only mirrors intervals 3 and 5.
+#
+# The paper gives no distances or speeds; those below are stated assumptions: a vertical
+# stroke a standing person makes with a forearm and shoulder (0.2 m), a square of 0.6 m sides
+# walked at a comfortable co-carrying pace, short pauses at the corners ("as fast as possible").
+#
+#   aci run scenarios/user_study_bag.yaml --controller admittance
+#   aci batch scenarios/user_study_bag.yaml --controllers aci,admittance
+name: user_study_bag
+
+object:
+  kind: bag
+  length_m: 0.44                  # the paper's bag
+  width_m: 0.095
+  height_m: 0.05
+  mass_kg: 0.1                    # ~20 g of peanuts (2.1 L at ~10 kg/m^3) plus ~80 g of cloth bag
+  bend_stiffness_nm_rad: 1.0      # sideways bending of a loosely packed bag: 1 N at the far end tilts it ~25 deg
+  bend_damping_nms_rad: 0.01      # peanuts rubbing: a bend settles in ~0.1 s
+  compression_stiffness_n_m: 300.0   # pressing the peanuts together along the length: 3 N per cm
+  compression_damping_n_s_m: 3.0  # peanuts rubbing: a compression settles in ~0.1 s
+  max_compression_m: 0.1          # the peanuts pack solid after ~1/4 of the length
+  grasp:                          # the Pisa/IIT SoftHand around the bag's end
+    stiffness_n_m: 1500.0         # an underactuated soft hand's grasp, 1.5 N per mm of slip/finger bend
+    damping_n_s_m: 5.0
+    rot_stiffness_nm_rad: 2.0     # the bag tilts in the fingers: 2 N m per rad
+    rot_damping_nms_rad: 0.02
+
+controller:
+  kind: aci
+
+human:
+  motion:
+    kind: scripted
+    start_pause_s: 1.0
+    segments:
+      - {name: lower, interval: 1, direction: [0, 0, -1], distance_m: 0.2, speed_mps: 0.15, pause_s: 0.3}
+      - {name: lift, interval: 1, direction: [0, 0, 1], distance_m: 0.2, speed_mps: 0.15, pause_s: 0.3}
+      - {name: pull, interval: 2, direction: [1, 0, 0], distance_m: 0.6, speed_mps: 0.25, pause_s: 0.3}
+      - {name: sideways_right, interval: 3, direction: [0, 1, 0], distance_m: 0.6, speed_mps: 0.25, pause_s: 0.3}
+      - {name: push, interval: 4, direction: [-1, 0, 0], distance_m: 0.6, speed_mps: 0.25, pause_s: 0.3}
+      - {name: sideways_left, interval: 5, direction: [0, -1, 0], distance_m: 0.6, speed_mps: 0.25, pause_s: 0.3}
+
+sim:
+  duration_s: 60.0
