@@ -235,6 +235,8 @@ class HumanConfig(Strict):
     arm: ArmImpedance
     hand_lag_tolerance_m: PositiveFloat
     object_lag_tolerance_m: PositiveFloat
+    align_tolerance_m: PositiveFloat | None
+    align_pull_gain: NonNegativeFloat
     torso_to_hand_m: Vec3
     motion: MotionConfig
 

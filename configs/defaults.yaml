@@ -31,6 +31,8 @@ human:
     max_torque_nm: 6.0
   hand_lag_tolerance_m: 0.05      # the script waits while the hand is this far behind its intended pose
   object_lag_tolerance_m: 0.10    # ... or the robot's end of the object this far out of line
+  align_tolerance_m: null         # set: between sub-movements, wait until the robot's end is this close to the path
+  align_pull_gain: 1.0            # ... meanwhile pulling the hand past the path by this times the robot's error
   torso_to_hand_m: [0.45, -0.20, -0.35]   # hand in the torso frame (x forward, y left, z up)
 sensors:
   ft:

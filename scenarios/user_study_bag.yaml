@@ -25,21 +25,23 @@ object:
   width_m: 0.095
   height_m: 0.05
   mass_kg: 0.1                    # ~20 g of peanuts (2.1 L at ~10 kg/m^3) plus ~80 g of cloth bag
-  bend_stiffness_nm_rad: 1.0      # sideways bending of a loosely packed bag: 1 N at the far end tilts it ~25 deg
+  bend_stiffness_nm_rad: 5.0      # sideways bending of a packed bag, per joint (calibrated, see below)
   bend_damping_nms_rad: 0.01      # peanuts rubbing: a bend settles in ~0.1 s
-  compression_stiffness_n_m: 300.0   # pressing the peanuts together along the length: 3 N per cm
+  compression_stiffness_n_m: 800.0  # pressing the peanuts together along the length: 8 N per cm (calibrated)
   compression_damping_n_s_m: 3.0  # peanuts rubbing: a compression settles in ~0.1 s
   max_compression_m: 0.1          # the peanuts pack solid after ~1/4 of the length
   grasp:                          # the Pisa/IIT SoftHand around the bag's end
     stiffness_n_m: 1500.0         # an underactuated soft hand's grasp, 1.5 N per mm of slip/finger bend
     damping_n_s_m: 5.0
-    rot_stiffness_nm_rad: 2.0     # the bag tilts in the fingers: 2 N m per rad
+    rot_stiffness_nm_rad: 20.0    # the bag tilts in the fingers: 1 N m tilts it 3 deg (calibrated)
     rot_damping_nms_rad: 0.02
 
 controller:
   kind: aci
 
 human:
+  align_tolerance_m: 0.03         # the instruction: a 44 cm bag 3 cm out of line (4 deg) is visibly tilted
+  align_pull_gain: 1.0            # and is pulled back by deforming it about as much again
   motion:
     kind: scripted
     start_pause_s: 1.0

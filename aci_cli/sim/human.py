@@ -14,6 +14,12 @@ intended pose by more than ``hand_lag_tolerance_m`` or the robot's grasp marker 
 of line (D_AM integrand) by more than ``object_lag_tolerance_m``, and back toward 1 once
 both are below 60 % of their tolerance. A person waits for the robot: a robot that does
 not follow makes the task slow, or never finished.
+
+Between sub-movements, with ``align_tolerance_m`` set (the user study's instruction, Sec. VI.A),
+the partner starts the next one only once the robot's marker is within that distance of where
+it belongs with the partner's end on the path (``path_error``), and meanwhile deforms the
+object to pull the robot into line: the hand's intended position moves past the path by
+``align_pull_gain`` times that error.
 """
 
 from __future__ import annotations
@@ -79,6 +85,15 @@ class Partner:
             return 0.0
         return float(np.linalg.norm(robot_marker - human_marker - self._marker_offset0))
 
+    def path_error(self, robot_marker: np.ndarray, human_marker: np.ndarray) -> np.ndarray:
+        """The robot's marker relative to where it belongs with the partner's end on the path: the
+        D_AM offset, less the partner's own departure from the path (hand minus intended hand)."""
+        if self._marker_offset0 is None:
+            return np.zeros(3)
+        pos = self.hand_state()[0]
+        path = self.intention.hand_pos + self.motion_offset
+        return robot_marker - human_marker - self._marker_offset0 + (pos - path)
+
     # --- the two loops ----------------------------------------------------------------------
 
     def advance(self, dt: float, robot_marker: np.ndarray, human_marker: np.ndarray) -> Intention:
@@ -87,6 +102,10 @@ class Partner:
         hand_lag = float(np.linalg.norm(self._x_int - pos))
         misaligned = self.object_misalignment(robot_marker, human_marker)
         h_tol, o_tol = self.cfg.hand_lag_tolerance_m, self.cfg.object_lag_tolerance_m
+        aligning = self.cfg.align_tolerance_m is not None and not self.intention.moving
+        if aligning:
+            error = self.path_error(robot_marker, human_marker)
+            misaligned, o_tol = float(np.linalg.norm(error)), self.cfg.align_tolerance_m
         if self.stalled:
             self.stalled = hand_lag > RESUME_FRACTION * h_tol or misaligned > RESUME_FRACTION * o_tol
         else:
@@ -96,6 +115,8 @@ class Partner:
         self.tau += self.rate * dt
         self.intention = self.motion.at(self.tau)
         self._x_int = self.intention.hand_pos + self.motion_offset
+        if aligning and self.stalled:
+            self._x_int = self._x_int - self.cfg.align_pull_gain * error
         self._v_int = self.rate * self.intention.hand_vel
         self._R_int = yaw_matrix(self.intention.hand_yaw)
         return self.intention
