@@ -112,6 +112,39 @@ class Bag(Strict):
     def grasp_distance_m(self) -> float:
         return self.length_m
 
+    def unstable_spring(self, physics_hz: float) -> tuple[str, str] | None:
+        """The first spring too stiff (or damper too strong) for an explicit physics step, as (key, reason).
+
+        Each spring-damper acts on the lightest body it moves: a segment (mass m, principal
+        inertias from its box), or two segments for an interior joint (half of that). With
+        a = k dt^2 / I and b = c dt / I the semi-implicit Euler step is stable for a < 4 - 2b;
+        we ask a + b <= 2, half of that bound, as the margin.
+        """
+        dt = 1.0 / physics_hz
+        m, w, h = self.mass_kg / 4, self.width_m, self.height_m
+        seg = self.length_m / 4
+        inertia = {"x": m * (w**2 + h**2) / 12, "y": m * (seg**2 + h**2) / 12, "z": m * (seg**2 + w**2) / 12}
+        ratio = (h / w) ** 2
+        g, comp_k, comp_c = self.grasp, self.compression_stiffness_n_m, self.compression_damping_n_s_m
+        bend_k, bend_c = self.bend_stiffness_nm_rad, self.bend_damping_nms_rad
+        lightest = min(inertia.values())
+        checks = [  # key, stiffness, damping, the inertia (or mass) it moves
+            ("grasp.stiffness_n_m", g.stiffness_n_m, g.damping_n_s_m, m),
+            ("grasp.rot_stiffness_nm_rad", g.rot_stiffness_nm_rad, g.rot_damping_nms_rad, lightest),
+            ("compression_stiffness_n_m", comp_k, comp_c, m / 2),
+            ("bend_stiffness_nm_rad", bend_k, bend_c, inertia["z"] / 2),
+            ("bend_stiffness_nm_rad", bend_k * ratio, bend_c * ratio, min(inertia["x"], inertia["y"]) / 2),
+        ]
+        for key, k, c, inert in checks:
+            a, b = k * dt**2 / inert, c * dt / inert
+            if a + b > 2.0:
+                return key, (
+                    f"too stiff or too damped for the {physics_hz:g} Hz physics step (k dt^2/I + c dt/I = "
+                    f"{a + b:.2f} on {inert:.2g} kg or kg m^2, must be <= 2): lower it, its damping, or "
+                    "raise sim.physics_hz or object.mass_kg"
+                )
+        return None
+
     @model_validator(mode="after")
     def _compression_shorter_than_a_half(self) -> Bag:
         if self.max_compression_m >= self.length_m / 2:
@@ -299,6 +332,14 @@ class Scenario(Strict):
     sensors: SensorsConfig
     safety: SafetyConfig
     sim: SimConfig
+
+    @model_validator(mode="after")
+    def _bag_springs_stable(self) -> Scenario:
+        if isinstance(self.object, Bag):
+            found = self.object.unstable_spring(self.sim.physics_hz)
+            if found:
+                raise ValueError(f"object.{found[0]}: {found[1]}")
+        return self
 
 
 # --- loading -------------------------------------------------------------------------------------

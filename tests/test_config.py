@@ -139,7 +139,7 @@ def test_unknown_key_inside_a_list_item():
         ("controller.admittance.damping=[40,40]", "controller.admittance.damping"),
         ("controller.admittance.damping=40", "controller.admittance.damping"),
         ("controller.kind=pid", "controller.kind"),
-        ("object.kind=bag", "object.kind"),
+        ("object.kind=jelly", "object.kind"),
         ("object.length_m=-1", "object.length_m"),
         ("human=3", "human"),
     ],

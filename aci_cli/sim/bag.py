@@ -121,7 +121,9 @@ class BagObject(SimObject):
             physicsClientId=client,
         )
         # The joints are passive: switch off PyBullet's default motors, the springs act as torques.
-        pb.setJointMotorControl2(self.body, AXIAL_JOINT, pb.VELOCITY_CONTROL, force=0.0, physicsClientId=client)
+        pb.setJointMotorControl2(
+            self.body, AXIAL_JOINT, pb.VELOCITY_CONTROL, force=0.0, physicsClientId=client
+        )
         for j in BEND_JOINTS:
             pb.setJointMotorControlMultiDof(
                 self.body,
@@ -192,14 +194,16 @@ class BagObject(SimObject):
         p_end, q_end, v_end, w_end = self._end()
         p_g, q_g, v_g, w_g = self._grasp(p_end)
         force = -g.stiffness_n_m * (p_end - p_g) - g.damping_n_s_m * (v_end - v_g)
-        torque = -g.rot_stiffness_nm_rad * rotation_vector(_rotate_into(q_end, q_g)) - g.rot_damping_nms_rad * (
-            w_end - w_g
-        )
+        torque = -g.rot_stiffness_nm_rad * rotation_vector(
+            _rotate_into(q_end, q_g)
+        ) - g.rot_damping_nms_rad * (w_end - w_g)
         for body, link, sign in ((self.body, -1, 1.0), (self.robot_body, self.robot_link, -1.0)):
             pb.applyExternalForce(
                 body, link, (sign * force).tolist(), p_end.tolist(), pb.WORLD_FRAME, physicsClientId=client
             )
-            pb.applyExternalTorque(body, link, (sign * torque).tolist(), pb.WORLD_FRAME, physicsClientId=client)
+            pb.applyExternalTorque(
+                body, link, (sign * torque).tolist(), pb.WORLD_FRAME, physicsClientId=client
+            )
         self._force = -force
 
     # --- SimObject -------------------------------------------------------------------------------
@@ -208,11 +212,11 @@ class BagObject(SimObject):
         return self._force.copy()
 
     def markers(self) -> tuple[np.ndarray, np.ndarray]:
-        far = pb.getLinkState(self.body, HAND_LINK, computeForwardKinematics=1, physicsClientId=self.client)[4]
+        far = pb.getLinkState(self.body, HAND_LINK, computeForwardKinematics=1, physicsClientId=self.client)[
+            4
+        ]
         return self._end()[0], np.array(far)
 
     def positions(self) -> np.ndarray:
-        links = [
-            pb.getLinkState(self.body, j, physicsClientId=self.client)[0] for j in range(HAND_LINK + 1)
-        ]
+        links = [pb.getLinkState(self.body, j, physicsClientId=self.client)[0] for j in range(HAND_LINK + 1)]
         return np.array([self._end()[0], *links])

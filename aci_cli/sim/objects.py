@@ -91,7 +91,7 @@ class SimObject(ABC):
     @abstractmethod
     def force_on_tool(self) -> np.ndarray: ...
 
-    def apply_forces(self) -> None:
+    def apply_forces(self) -> None:  # noqa: B027 - a hook with a default, not an abstract method
         """Internal spring forces, once per physics step (constraint-only objects have none)."""
 
     @abstractmethod
