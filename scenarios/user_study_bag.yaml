@@ -13,7 +13,8 @@
 #
 # The paper gives no distances or speeds; those below are stated assumptions: a vertical
 # stroke a standing person makes with a forearm and shoulder (0.2 m), a square of 0.6 m sides
-# walked at a comfortable co-carrying pace, short pauses at the corners ("as fast as possible").
+# walked at a comfortable co-carrying pace, short pauses at the corners ("as fast as possible")
+# and only the turn-around (0.1 s) inside the down-up gesture.
 #
 #   aci run scenarios/user_study_bag.yaml --controller admittance
 #   aci batch scenarios/user_study_bag.yaml --controllers aci,admittance
@@ -46,7 +47,7 @@ human:
     kind: scripted
     start_pause_s: 1.0
     segments:
-      - {name: lower, interval: 1, direction: [0, 0, -1], distance_m: 0.2, speed_mps: 0.15, pause_s: 0.3}
+      - {name: lower, interval: 1, direction: [0, 0, -1], distance_m: 0.2, speed_mps: 0.15, pause_s: 0.1}
       - {name: lift, interval: 1, direction: [0, 0, 1], distance_m: 0.2, speed_mps: 0.15, pause_s: 0.3}
       - {name: pull, interval: 2, direction: [1, 0, 0], distance_m: 0.6, speed_mps: 0.25, pause_s: 0.3}
       - {name: sideways_right, interval: 3, direction: [0, 1, 0], distance_m: 0.6, speed_mps: 0.25, pause_s: 0.3}

@@ -167,3 +167,30 @@ def test_object_misalignment_stalls_even_with_free_hand(world):
     # stopped once the hand had carried the object out of line by the tolerance
     assert cfg.object_lag_tolerance_m * 0.9 < moved < cfg.object_lag_tolerance_m + 0.05
     assert log[-1]["tau"] - log[-200]["tau"] < 1e-3
+
+
+def test_between_sub_movements_the_partner_waits_for_alignment_and_pulls_the_robot_in(world):
+    cfg = _human().model_copy(update={"align_tolerance_m": 0.03, "align_pull_gain": 1.0})
+    hand0 = np.array([1.0, 0.0, 1.0])
+    source = _source(cfg, hand0)
+    hand = _free_hand(world, cfg, source.at(0.0).hand_pos)
+    partner = Partner(cfg, source, hand)
+    length = np.array([0.5, 0.0, 0.0])  # the robot's end, 0.5 m back along -x
+    held: list[np.ndarray] = []  # once set, the robot's end stays there
+
+    def markers():
+        pos = hand.state()[0]
+        return (held[0] if held else pos - length), pos
+
+    _settle(world, partner, markers)
+    log = _run(world, partner, markers, START_PAUSE + 2.0 + 0.2)  # into the pause after sub-movement 0
+    assert log[-1]["segment"] == 0 and not partner.intention.moving
+    path = source.at(partner.tau).hand_pos + partner.motion_offset
+    held.append(path - length - np.array([0.05, 0.0, 0.0]))  # the robot 5 cm behind: out of line
+    log = _run(world, partner, markers, 1.5)
+    assert all(row["segment"] == 0 for row in log)  # the next sub-movement does not start ...
+    assert partner.tau < START_PAUSE + 2.0 + SEGMENTS[0][3]
+    np.testing.assert_allclose(log[-1]["x_int"], path + np.array([0.05, 0.0, 0.0]), atol=1e-9)  # ... it pulls
+    held[0] = path - length  # the robot has come into line
+    log = _run(world, partner, markers, 1.0)
+    assert log[-1]["segment"] == 1 and partner.intention.moving

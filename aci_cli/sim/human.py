@@ -112,7 +112,9 @@ class Partner:
             self.stalled = hand_lag > h_tol or misaligned > o_tol
         target = 0.0 if self.stalled else 1.0
         self.rate += (target - self.rate) * min(1.0, dt / RATE_TIME_CONSTANT_S)
-        self.tau += self.rate * dt
+        tau = self.tau + self.rate * dt
+        if not (aligning and self.stalled and self.motion.at(tau).moving):  # do not start the next one
+            self.tau = tau
         self.intention = self.motion.at(self.tau)
         self._x_int = self.intention.hand_pos + self.motion_offset
         if aligning and self.stalled:
