@@ -18,6 +18,15 @@
 #
 #   aci run scenarios/user_study_bag.yaml --controller admittance
 #   aci batch scenarios/user_study_bag.yaml --controllers aci,admittance
+#
+# Calibration (allowed by the issue; alpha and forces are never written in). The first,
+# softer guesses (bend 1 N m/rad, compression 300 N/m, grasp tilt 2 N m/rad) gave alpha over
+# the moving rows of ~0.8 sideways and ~0.5 pushing, against the paper's 0.6 and 0.25: the bag
+# transmitted too little. bend_stiffness_nm_rad, compression_stiffness_n_m and
+# grasp.rot_stiffness_nm_rad were raised, within what a tightly packed bag in a soft hand can
+# be, to the values below; the pull (taut) and the lowering (vertical bending, (h/w)^2 softer)
+# were not calibrated. Dampers: peanut friction, damping ratio ~0.5 on the lightest segment.
+# The explicit springs must stay within the 1 kHz physics step (checked on load).
 name: user_study_bag
 
 object:
@@ -26,16 +35,16 @@ object:
   width_m: 0.095
   height_m: 0.05
   mass_kg: 0.1                    # ~20 g of peanuts (2.1 L at ~10 kg/m^3) plus ~80 g of cloth bag
-  bend_stiffness_nm_rad: 5.0      # sideways bending of a packed bag, per joint (calibrated, see below)
-  bend_damping_nms_rad: 0.01      # peanuts rubbing: a bend settles in ~0.1 s
+  bend_stiffness_nm_rad: 5.0      # sideways bending per joint: 1 N at the far end bends it ~3 deg (calibrated)
+  bend_damping_nms_rad: 0.01      # peanut friction in bending
   compression_stiffness_n_m: 800.0  # pressing the peanuts together along the length: 8 N per cm (calibrated)
-  compression_damping_n_s_m: 3.0  # peanuts rubbing: a compression settles in ~0.1 s
+  compression_damping_n_s_m: 3.0  # peanut friction in compression
   max_compression_m: 0.1          # the peanuts pack solid after ~1/4 of the length
   grasp:                          # the Pisa/IIT SoftHand around the bag's end
     stiffness_n_m: 1500.0         # an underactuated soft hand's grasp, 1.5 N per mm of slip/finger bend
-    damping_n_s_m: 5.0
+    damping_n_s_m: 5.0            # the fingers' silicone pads
     rot_stiffness_nm_rad: 20.0    # the bag tilts in the fingers: 1 N m tilts it 3 deg (calibrated)
-    rot_damping_nms_rad: 0.02
+    rot_damping_nms_rad: 0.02     # the fingers' silicone pads
 
 controller:
   kind: aci
