@@ -53,6 +53,8 @@ def _rotate_into(q_a, q_b) -> tuple:
 
 
 class BagObject(SimObject):
+    """The bag from the tool (through the soft hand) to the partner's hand, a fixed link at its far end."""
+
     def __init__(
         self,
         client: int,
