@@ -78,6 +78,7 @@ class Scene:
     def step_physics(self) -> None:
         for _ in range(self.scenario.sim.substeps):
             self.partner.apply_forces()
+            self.object.apply_forces()
             self.world.step()
 
     def check(self, t: float) -> None:
@@ -228,7 +229,7 @@ def _loop(
             events.append({"t": t, "kind": "script_complete"})
             tail_left = round(TAIL_S / dt)
         elif partner.gave_up and tail_left is None:
-            events.append({"t": t, "kind": "partner_gave_up", "segment": segment, "waited_s": partner.waited_s})
+            events.append({"t": t, "kind": "partner_gave_up", "segment": segment})
             tail_left = round(TAIL_S / dt)
         prev_segment, prev_moving = segment, moving
         label = motion.segment_intervals[segment] if 0 <= segment < n_segments else None
