@@ -12,7 +12,16 @@ from pathlib import Path
 from typing import Annotated, Any, Literal
 
 import yaml
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
+from pydantic import (
+    BaseModel,
+    ConfigDict,
+    Discriminator,
+    Field,
+    Tag,
+    ValidationError,
+    field_validator,
+    model_validator,
+)
 from pydantic import Strict as StrictInput
 
 DEFAULTS_PATH = Path(__file__).resolve().parents[1] / "configs" / "defaults.yaml"
@@ -120,10 +129,29 @@ class WBCGains(Strict):
         return self
 
 
+class RotationConfig(Strict):
+    """The Object Rotation unit (Alg. 1 and the cubic plan of Eq. 6); ``enabled: false`` leaves zeta = 0."""
+
+    enabled: bool
+    lower_angle_rad: PositiveFloat
+    upper_angle_rad: PositiveFloat
+    velocity_rad_s: PositiveFloat
+    max_speed_mps: PositiveFloat
+    max_yaw_rate_rad_s: PositiveFloat
+
+    @model_validator(mode="after")
+    def _thresholds_ordered(self) -> RotationConfig:
+        if self.upper_angle_rad < self.lower_angle_rad:
+            upper, lower = self.upper_angle_rad, self.lower_angle_rad
+            raise ValueError(f"upper_angle_rad ({upper}) must be >= lower_angle_rad ({lower})")
+        return self
+
+
 class ControllerConfig(Strict):
     kind: Literal["aci", "admittance", "teleop"]
     admittance: AdmittanceGains
     translation: TranslationGains
+    rotation: RotationConfig
     wbc: WBCGains
 
 
@@ -143,6 +171,7 @@ class Segment(Strict):
     """One sub-movement of the partner's torso and hand: a straight displacement at a speed."""
 
     name: str
+    kind: Literal["move"] = "move"
     direction: Vec3
     distance_m: PositiveFloat
     speed_mps: PositiveFloat | None = None
@@ -168,11 +197,67 @@ class Segment(Strict):
     def speed(self) -> float:
         return self.speed_mps if self.speed_mps is not None else self.distance_m / self.duration_s
 
+    @property
+    def move_s(self) -> float:
+        return self.distance_m / self.speed
+
+
+class _YawSegment(Strict):
+    """A yaw sub-movement: ``angle_rad`` about +z (counter-clockwise seen from above) at a mean rate."""
+
+    name: str
+    angle_rad: Number
+    yaw_rate_rad_s: PositiveFloat | None = None
+    duration_s: PositiveFloat | None = None
+    pause_s: NonNegativeFloat = 0.5
+    interval: Integer | None = None
+
+    @field_validator("angle_rad")
+    @classmethod
+    def _nonzero(cls, v: float) -> float:
+        if abs(v) < 1e-9:
+            raise ValueError("angle_rad must not be zero")
+        return v
+
+    @model_validator(mode="after")
+    def _one_pace(self) -> _YawSegment:
+        if (self.yaw_rate_rad_s is None) == (self.duration_s is None):
+            raise ValueError("give exactly one of yaw_rate_rad_s or duration_s")
+        return self
+
+    @property
+    def move_s(self) -> float:
+        return self.duration_s if self.duration_s is not None else abs(self.angle_rad) / self.yaw_rate_rad_s
+
+
+class TurnSegment(_YawSegment):
+    """The torso turns about its vertical axis; the hand is carried around with it, held on the object."""
+
+    kind: Literal["turn"]
+
+
+class TwistSegment(_YawSegment):
+    """The wrist alone yaws (relative to its grip on the object); the torso does not turn."""
+
+    kind: Literal["twist"]
+
+
+def _segment_kind(value: Any) -> str:
+    return value.get("kind", "move") if isinstance(value, dict) else getattr(value, "kind", "move")
+
+
+AnySegment = Annotated[
+    Annotated[Segment, Tag("move")]
+    | Annotated[TurnSegment, Tag("turn")]
+    | Annotated[TwistSegment, Tag("twist")],
+    Discriminator(_segment_kind),
+]
+
 
 class ScriptedMotion(Strict):
     kind: Literal["scripted"]
     start_pause_s: NonNegativeFloat = 0.5
-    segments: Annotated[list[Segment], Field(min_length=1)]
+    segments: Annotated[list[AnySegment], Field(min_length=1)]
 
 
 class RecordedMotion(Strict):
@@ -185,12 +270,20 @@ class RecordedMotion(Strict):
 MotionConfig = Annotated[ScriptedMotion | RecordedMotion, Field(discriminator="kind")]
 
 
+class TorsoSway(Strict):
+    """Natural sway: the torso yaws by amplitude_rad sin(2 pi t / period_s) in real time; the hand stays."""
+
+    amplitude_rad: NonNegativeFloat
+    period_s: PositiveFloat
+
+
 class HumanConfig(Strict):
     hand_mass_kg: PositiveFloat
     arm: ArmImpedance
     hand_lag_tolerance_m: PositiveFloat
     object_lag_tolerance_m: PositiveFloat
     torso_to_hand_m: Vec3
+    sway: TorsoSway
     motion: MotionConfig
 
 
@@ -209,6 +302,7 @@ class MoCapConfig(Strict):
     velocity_noise_mps: NonNegativeFloat
     velocity_filter_hz: PositiveFloat
     yaw_noise_rad: NonNegativeFloat
+    yaw_rate_noise_rad_s: NonNegativeFloat
 
 
 class SensorsConfig(Strict):
@@ -345,9 +439,12 @@ def apply_override(data: dict[str, Any], assignment: str, source: str = "--set")
             raise ScenarioError(source, key, f"{'.'.join(parts[:i])} is a value, not a mapping")
 
 
+_TAGS = ("rigid_rod", "rope", "scripted", "recorded", "move", "turn", "twist")
+
+
 def _error_path(loc: tuple[Any, ...]) -> str:
     # Pydantic puts the discriminator tag into loc (object.rigid_rod.length_m); drop it.
-    parts = [str(p) for p in loc if p not in ("rigid_rod", "rope", "scripted", "recorded")]
+    parts = [str(p) for p in loc if p not in _TAGS]
     return ".".join(parts)
 
 
@@ -368,7 +465,9 @@ def validate(data: dict[str, Any], source: str | Path) -> Scenario:
             reason = "required key is missing"
         elif first["type"] == "union_tag_invalid":
             ctx = first.get("ctx", {})
-            key = ".".join(filter(None, (key, ctx.get("discriminator", "kind").strip("'"))))
+            tag = ctx.get("discriminator", "kind").strip("'")
+            tag = "kind" if tag.endswith("()") else tag  # a callable discriminator (segments) reads `kind`
+            key = ".".join(filter(None, (key, tag)))
             reason = f"unknown kind {ctx.get('tag')!r}, expected one of {ctx.get('expected_tags')}"
         elif first["type"] == "model_type":
             reason = f"expected a mapping of keys (got {first['input']!r:.80})"

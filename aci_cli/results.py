@@ -7,6 +7,7 @@ Layout of ``<run_dir>/``::
     mocap.csv        the MoCap stream in the recorded-motion format (replayable)
     events.json      segment starts and ends, protective stops, failure
     plots/run.png    velocities, alpha, forces over time
+    plots/rotation.png  the panels of Fig. 11 (zeta, alpha, velocities, yaws), when the rotation unit is on
     metrics.json     written LAST and atomically: its presence means the run finished
     failure.json     instead of metrics.json when the simulation itself went wrong
 
@@ -42,6 +43,7 @@ TIMESERIES = "timeseries.csv"
 MOCAP = "mocap.csv"
 EVENTS = "events.json"
 RUN_FIGURE = Path("plots") / "run.png"
+ROTATION_FIGURE = Path("plots") / "rotation.png"
 
 # Distributions whose versions go into every run's meta block.
 PACKAGES = ("pybullet", "pin", "mink", "mujoco", "numpy", "pandas", "qpsolvers", "daqp")
@@ -169,6 +171,12 @@ def write_run(
             if result.failure:
                 title += " (failed)"
             plots.run_figure(result.timeseries, out / RUN_FIGURE, title)
+            rotation = scenario.controller.rotation
+            if rotation.enabled:
+                plots.rotation_figure(
+                    result.timeseries, out / ROTATION_FIGURE, title, rotation.upper_angle_rad,
+                    rotation.velocity_rad_s,
+                )
         except Exception as exc:  # a figure is not worth losing the run's numbers over
             warnings.warn(f"{out / RUN_FIGURE}: figure not written: {exc}", RuntimeWarning, stacklevel=2)
 

@@ -9,6 +9,13 @@ controller:
     window_s: 0.25       # W_l
     epsilon: 1.0e-6      # epsilon of Eq. 4 [m]
     rest_displacement_m: 0.005  # below this hand displacement over W_l the partner is still: alpha = 0
+  rotation:              # Object Rotation unit: Alg. 1 and the cubic plan to T_r,des (Eq. 6)
+    enabled: true        # false: zeta stays 0 (translation only)
+    lower_angle_rad: 0.4 # |theta_h^t| above this latches the hand and torso yaws (paper: 0.4)
+    upper_angle_rad: 0.4 # |theta_h^t| above this can be a rotation intention (paper: 0.4)
+    velocity_rad_s: 0.05 # |torso yaw rate| below this: the turn has ended (paper: 0.05)
+    max_speed_mps: 0.3   # peak tool speed of the cubic plan (sets its duration)
+    max_yaw_rate_rad_s: 0.4   # peak tool yaw rate of the cubic plan (sets its duration)
   wbc:                   # Eqs. 1-2
     K: [1.0, 1.0, 1.0, 0.1, 0.1, 0.1]
     W1: [1000.0, 1000.0, 1000.0, 500.0, 500.0, 500.0]   # 100 diag(10,10,10,5,5,5)
@@ -32,6 +39,9 @@ human:
   hand_lag_tolerance_m: 0.05      # the script waits while the hand is this far behind its intended pose
   object_lag_tolerance_m: 0.10    # ... or the robot's end of the object this far out of line
   torso_to_hand_m: [0.45, -0.20, -0.35]   # hand in the torso frame (x forward, y left, z up)
+  sway:                           # natural torso sway about the vertical (the hand stays on the object)
+    amplitude_rad: 0.0            # off by default; a person standing sways by ~0.05-0.2 rad
+    period_s: 4.0
 sensors:
   ft:
     cutoff_hz: 15.0
@@ -43,6 +53,7 @@ sensors:
     velocity_noise_mps: 0.005
     velocity_filter_hz: 8.0     # the suit's velocity estimate is smoothed (Xsens outputs filtered twists)
     yaw_noise_rad: 0.002
+    yaw_rate_noise_rad_s: 0.005 # on the torso yaw rate, the suit's gyro-based estimate (then the velocity filter)
 safety:
   base_speed_mps: 1.0
   base_yaw_rate_rad_s: 1.0

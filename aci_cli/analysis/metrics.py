@@ -120,6 +120,21 @@ def _intervals(result: RunResult, scenario: Scenario, ts: pd.DataFrame) -> list[
     return entries
 
 
+def _rotation_metrics(events: list[dict]) -> dict[str, Any]:
+    """Rotation detections and the worst final error of the planned motions (see compute_metrics)."""
+    ends = [e for e in events if e.get("kind") == "rotation_end"]
+
+    def worst(key: str) -> float | None:
+        values = [v for v in (_num(e.get(key)) for e in ends) if v is not None]
+        return max(values) if values else None
+
+    return {
+        "rotation_detections": sum(1 for e in events if e.get("kind") == "rotation_detected"),
+        "rotation_final_error_m": worst("error_m"),
+        "rotation_final_error_rad": worst("error_rad"),
+    }
+
+
 def compute_metrics(result: RunResult, scenario: Scenario) -> dict[str, Any]:
     r"""Task and interaction metrics of one run; every value is a plain JSON type (NaN becomes null).
 
@@ -139,6 +154,10 @@ def compute_metrics(result: RunResult, scenario: Scenario) -> dict[str, Any]:
         ``human_effort_pct``: mean partner arm force over the moving rows, in % of
         ``human.arm.max_force_n`` (a simulated stand-in for the paper's %MVC).
         ``protective_stops``: number of ``protective_stop`` events.
+        ``rotation_detections``: number of rotation intentions detected (Alg. 1; ``rotation_detected``
+        events). ``rotation_final_error_m`` / ``rotation_final_error_rad``: the tool against
+        :math:`T_{r,des}^w` when each planned motion ends (``rotation_end`` events), position
+        distance and rotation angle, the largest over the run's planned motions (null when none ended).
         ``real_time_factor``, ``sim_s``, ``wall_s``; ``controller_median_ms``.
         ``intervals``: one entry per sub-movement (``segment_start`` to ``segment_end``; an
         unfinished one has ``end_s`` null and runs to the last row) or, when the segments
@@ -195,6 +214,7 @@ def compute_metrics(result: RunResult, scenario: Scenario) -> dict[str, Any]:
         "ee_hand_velocity_rms_mps": None if rms is None else math.sqrt(rms),
         "human_effort_pct": stats["human_effort_pct"],
         "protective_stops": sum(1 for e in events if e.get("kind") == "protective_stop"),
+        **_rotation_metrics(events),
         "real_time_factor": _num(result.real_time_factor),
         "sim_s": _num(result.sim_s),
         "wall_s": _num(result.wall_s),

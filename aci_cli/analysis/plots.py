@@ -1,4 +1,4 @@
-"""Figures of runs in the style of the paper's Figs. 4-7: stacked alpha, velocity and force panels."""
+"""Figures of runs: the paper's Figs. 4-7 (alpha, velocities, forces) and Fig. 11 (the rotation panels)."""
 
 from __future__ import annotations
 
@@ -188,5 +188,75 @@ def comparison_figure(
     for j, name in enumerate(names):
         axes[0, j].set_title(name)
         axes[-1, j].set_xlabel("t [s]")
+    fig.suptitle(title)
+    return _save(fig, path)
+
+
+ROTATION_ANGLES = {  # column -> (label, colour), panel (f) of Fig. 11
+    "theta_h_t": (r"$\theta_h^t$", "tab:purple"),
+    "theta_t_w": (r"$\theta_t^w$", "tab:blue"),
+    "theta_h_w": (r"$\theta_h^w$", "tab:orange"),
+}
+
+
+def _threshold(ax: Axes, value: float, label: str) -> None:
+    """Dashed lines at +-value (Alg. 1 compares magnitudes)."""
+    for sign in (1.0, -1.0):
+        ax.axhline(sign * value, color="k", lw=0.8, ls="--", label=label if sign > 0 else None)
+
+
+def rotation_figure(
+    timeseries: pd.DataFrame,
+    path: str | Path,
+    title: str,
+    angle_threshold_rad: float,
+    velocity_threshold_rad_s: float,
+) -> Path:
+    r"""One run with the panels of the paper's Fig. 11 (the rotation showcase), top to bottom:
+
+    (a) :math:`\zeta`, (b) :math:`\alpha`, (c) :math:`v_{ee}`, (d) :math:`v_{adm}`,
+    (e) :math:`v_h` (x red, y green, z blue), (f) :math:`\theta_h^t, \theta_t^w, \theta_h^w` with
+    :math:`\pm` the angle threshold dashed, (g) :math:`\dot\theta_t^w` with :math:`\pm` the
+    velocity threshold dashed. Grey bands mark the partner's sub-movements.
+
+    Args:
+        timeseries: A run's time series with the rotation columns (``theta_h_t`` ...).
+        path: PNG file to write (parent folders are created).
+        title: Figure title.
+        angle_threshold_rad: Alg. 1's upper angle threshold (panel f).
+        velocity_threshold_rad_s: Alg. 1's velocity threshold (panel g).
+
+    Returns:
+        ``path``.
+    """
+    needed = ["t", "zeta", "alpha", *ROTATION_ANGLES, "theta_t_w_dot"]
+    needed += [f"{prefix}{a}" for prefix in ("v_ee_", "v_adm_", "v_h_") for a in "xyz"]
+    missing = [c for c in needed if c not in timeseries.columns]
+    if missing:
+        raise ValueError(f"timeseries lacks column(s) {', '.join(missing)} for the rotation figure")
+    ts = timeseries
+    fig = Figure(figsize=(10.0, 12.5), layout="constrained")
+    axes = fig.subplots(7, 1, sharex=True)
+    for ax in axes:
+        _shade_all(ax, ts)
+        ax.grid(True, lw=0.4, alpha=0.5)
+    axes[0].plot(ts["t"], ts["zeta"], color="tab:purple", lw=1.2)
+    axes[0].set_ylim(-0.05, 1.05)
+    axes[0].set_ylabel(r"(a) $\zeta$")
+    _plot_alpha(axes[1], ts.drop(columns="zeta"))
+    axes[1].set_ylabel(r"(b) $\alpha$")
+    for ax, key, letter in zip(axes[2:5], ("v_ee", "v_adm", "v_h"), "cde", strict=True):
+        prefix, ylabel = VECTORS[key]
+        _plot_vector(ax, ts, prefix, f"({letter}) {ylabel}", legend=key == "v_ee")
+    for column, (label, color) in ROTATION_ANGLES.items():
+        axes[5].plot(ts["t"], ts[column], color=color, lw=1.0, label=label)
+    _threshold(axes[5], angle_threshold_rad, "threshold")
+    axes[5].set_ylabel("(f) yaw [rad]")
+    axes[5].legend(loc="upper right", ncol=4, fontsize=8, frameon=False)
+    axes[6].plot(ts["t"], ts["theta_t_w_dot"], color="tab:blue", lw=1.0, label=r"$\dot\theta_t^w$")
+    _threshold(axes[6], velocity_threshold_rad_s, "threshold")
+    axes[6].set_ylabel("(g) torso yaw\nrate [rad/s]")
+    axes[6].legend(loc="upper right", ncol=2, fontsize=8, frameon=False)
+    axes[-1].set_xlabel("t [s]")
     fig.suptitle(title)
     return _save(fig, path)

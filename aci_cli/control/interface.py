@@ -1,4 +1,4 @@
-"""Adaptive Collaborative Interface (Fig. 2, translation only): force and hand velocity to x_d, xdot_d."""
+"""Adaptive Collaborative Interface (Fig. 2): force, hand velocity and body yaws to x_d, xdot_d."""
 
 from __future__ import annotations
 
@@ -10,6 +10,7 @@ import numpy.typing as npt
 from ..config import ControllerConfig
 from .admittance import Admittance
 from .reference import ReferenceGenerator
+from .rotation import BodyYaw, ObjectRotation
 from .translation import ObjectTranslation
 
 
@@ -25,12 +26,17 @@ class InterfaceOutput:
 
     Attributes:
         alpha: Adaptive index of Eq. 4, in [0, 1].
-        zeta: Rotation intention (always 0 until the Object Rotation unit is wired in).
+        zeta: Rotation intention: 1 while a planned rotation runs (Alg. 1, Eq. 6), else 0.
         v_adm: Admittance velocity of Eq. 3 [m/s], shape (3,).
         v_trans: Translational reference of Eq. 5 [m/s], shape (3,).
         x_d_pos: Reference position of Eq. 8 at the current time [m], shape (3,).
         x_d_rot: Reference orientation of Eq. 8, rotation matrix (3, 3), world from tool.
         xdot_d: Reference twist of Eq. 7 ``[v, omega]``, shape (6,).
+        rotation_detected: This step detected a rotation intention (a plan to ``T_r_des`` starts).
+        rotation_ended: This step completes the planned rotation (x_d reaches ``T_r_des``).
+        T_r_des: The latest plan's target :math:`T_{r,des}^w` (4x4), None before the first detection.
+        theta_h_t, theta_h_w, theta_t_w, theta_t_w_dot: Alg. 1's inputs [rad, rad/s] (world yaws
+            unwrapped); NaN when the rotation unit is disabled.
     """
 
     alpha: float
@@ -40,19 +46,38 @@ class InterfaceOutput:
     x_d_pos: np.ndarray
     x_d_rot: np.ndarray
     xdot_d: np.ndarray
+    rotation_detected: bool = False
+    rotation_ended: bool = False
+    T_r_des: np.ndarray | None = None
+    theta_h_t: float = float("nan")
+    theta_h_w: float = float("nan")
+    theta_t_w: float = float("nan")
+    theta_t_w_dot: float = float("nan")
 
 
 class CollaborativeInterface:
-    r"""Admittance (Eq. 3) -> Object Translation (Eqs. 4-5) -> Reference Generator (Eqs. 7-8).
+    r"""Admittance (Eq. 3) -> Object Translation (Eqs. 4-5) and Object Rotation (Alg. 1, Eq. 6)
+    -> Reference Generator (Eqs. 7-8).
 
-    Called once per control step with the filtered F/T force :math:`F_H` and the MoCap hand
-    velocity :math:`v_h`; its :math:`x_d, \dot x_d` go to the whole-body controller. The
-    controller kind picks the translation law: ``"aci"`` (Eqs. 4-5), ``"admittance"``
-    (:math:`v_{trans} = v_{adm}`) or ``"teleop"`` (:math:`v_{trans} = v_h`). The Object
-    Rotation unit is not wired in yet, so :math:`\zeta = 0`.
+    Called once per control step with the filtered F/T force :math:`F_H`, the MoCap hand
+    velocity :math:`v_h` and the MoCap body yaws; its :math:`x_d, \dot x_d` go to the
+    whole-body controller. The controller kind picks the translation law: ``"aci"`` (Eqs. 4-5),
+    ``"admittance"`` (:math:`v_{trans} = v_{adm}`) or ``"teleop"`` (:math:`v_{trans} = v_h`).
+
+    The Object Rotation unit runs for every kind when ``controller.rotation.enabled``: it is a
+    separate channel (torso and hand yaws), and the paper compares the kinds on scripts without
+    torso turns, where it never fires, so their translation behaviour is the paper's.
+    ``enabled: false`` keeps :math:`\zeta = 0`.
+
+    **How translation resumes (our choice).** During a planned rotation the admittance and the
+    translation window keep running (their :math:`v_{adm}, \alpha` are logged) but Eq. 7
+    ignores them. When the plan ends both are reset to rest: what the partner did while waiting
+    for the robot to come round is not a translation intention, and a stale admittance velocity
+    or window would move the robot the moment :math:`\zeta` drops. :math:`x_d` continues from
+    :math:`T_{r,des}^w` (continuous).
 
     Args:
-        controller: The scenario's controller block (kind, admittance and translation gains).
+        controller: The scenario's controller block (kind, gains, rotation thresholds).
         dt: Control period [s].
         x0_pos: Tool position at the start [m], shape (3,).
         x0_rot: Tool orientation at the start, 3x3 rotation matrix (world from tool).
@@ -69,15 +94,19 @@ class CollaborativeInterface:
         self.dt = float(dt)
         self.admittance = Admittance(controller.admittance, dt)
         self.translation = ObjectTranslation(controller.translation, dt, mode=controller.kind)
+        self.rotation = ObjectRotation(controller.rotation, dt) if controller.rotation.enabled else None
         self.reference = ReferenceGenerator(x0_pos, x0_rot, dt)
 
     def reset(self, x0_pos: npt.ArrayLike, x0_rot: npt.ArrayLike) -> None:
-        """Back to rest at the pose ``(x0_pos, x0_rot)`` (for example after the grasp is tared)."""
+        """Back to rest at the pose ``(x0_pos, x0_rot)`` (for example during a protective stop):
+        a planned rotation is abandoned; the start's tool-torso pose is kept."""
         self.admittance.reset()
         self.translation.reset()
+        if self.rotation is not None:
+            self.rotation.reset()
         self.reference.reset(x0_pos, x0_rot)
 
-    def step(self, force: npt.ArrayLike, v_h: npt.ArrayLike) -> InterfaceOutput:
+    def step(self, force: npt.ArrayLike, v_h: npt.ArrayLike, body: BodyYaw | None = None) -> InterfaceOutput:
         """One control step.
 
         Args:
@@ -85,11 +114,25 @@ class CollaborativeInterface:
                 applies on the robot through the object (a push along +x gives +f_x, and the
                 admittance moves the robot along +x).
             v_h: Partner's hand velocity from the MoCap [m/s], shape (3,), world frame.
+            body: The MoCap torso pose, torso and hand yaws and torso yaw rate; required when
+                the rotation unit is enabled.
         """
         v_adm = self.admittance.step(force)
         v_trans, alpha = self.translation.step(v_adm, v_h)
-        zeta = 0.0
-        x_d_pos, x_d_rot, xdot_d = self.reference.step(v_trans, zeta)
+        rot = None
+        if self.rotation is not None:
+            if body is None:
+                raise ValueError(
+                    "the rotation unit is enabled (controller.rotation.enabled): step() needs body, "
+                    "the MoCap BodyYaw (torso pose, hand and torso yaw, torso yaw rate)"
+                )
+            rot = self.rotation.step(body, self.reference.x_d_pos, self.reference.x_d_rot)
+        zeta = 0.0 if rot is None else rot.zeta
+        x_d_pos, x_d_rot, xdot_d = self.reference.step(v_trans, zeta, None if rot is None else rot.xdot_rot)
+        if rot is not None and rot.ended:  # translation resumes from rest (class docstring)
+            self.admittance.reset()
+            self.translation.reset()
+        nan = float("nan")
         return InterfaceOutput(
             alpha=float(alpha),
             zeta=zeta,
@@ -98,4 +141,12 @@ class CollaborativeInterface:
             x_d_pos=_frozen(x_d_pos),
             x_d_rot=_frozen(x_d_rot),
             xdot_d=_frozen(xdot_d),
+            rotation_detected=bool(rot is not None and rot.detected),
+            rotation_ended=bool(rot is not None and rot.ended),
+            T_r_des=None if self.rotation is None or self.rotation.T_r_des is None
+            else _frozen(self.rotation.T_r_des),
+            theta_h_t=nan if rot is None else rot.theta_h_t,
+            theta_h_w=nan if rot is None else rot.theta_h_w,
+            theta_t_w=nan if rot is None else rot.theta_t_w,
+            theta_t_w_dot=nan if rot is None else rot.theta_t_w_dot,
         )

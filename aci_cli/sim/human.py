@@ -14,6 +14,16 @@ intended pose by more than ``hand_lag_tolerance_m`` or the robot's grasp marker 
 of line (D_AM integrand) by more than ``object_lag_tolerance_m``, and back toward 1 once
 both are below 60 % of their tolerance. A person waits for the robot: a robot that does
 not follow makes the task slow, or never finished.
+
+Turning (Sec. III.B.3). The hand holds the object: a scripted hand yaw is the yaw of the
+grip, so the intended world yaw is the script's plus the yaw the object's line (partner's
+grasp to the robot's, horizontal) has turned since the grasp. A torso turn therefore leaves
+the hand's yaw where the object holds it (the relative yaw theta_h^t grows) until the robot
+brings the object round; a twist turns the wrist against the grip. During a turn the
+partner does not check the object's alignment (it is expected to lag), and afterwards checks
+it against the start's configuration turned with the torso: the partner waits for the robot
+to come round. Natural sway (``human.sway``) yaws the torso in real time, not script time,
+and moves neither the hand nor the object.
 """
 
 from __future__ import annotations
@@ -40,6 +50,12 @@ def _rotation_log(R: np.ndarray) -> np.ndarray:
     return w * angle / (2.0 * np.sin(angle))
 
 
+def _line_yaw(robot_marker: np.ndarray, human_marker: np.ndarray) -> float:
+    """Yaw of the object's line from the partner's grasp to the robot's, projected on the floor."""
+    d = robot_marker - human_marker
+    return float(np.arctan2(d[1], d[0]))
+
+
 def _saturate(vec: np.ndarray, limit: float) -> np.ndarray:
     n = float(np.linalg.norm(vec))
     return vec if n <= limit else vec * (limit / n)
@@ -54,10 +70,19 @@ class Partner:
         self.f_load = np.zeros(3)
         self.force = np.zeros(3)
         self._marker_offset0: np.ndarray | None = None
+        self._line_yaw0 = 0.0
+        self.t = 0.0  # real time since begin(), for the sway
         self.motion_offset = np.zeros(3)  # where the hand settled, relative to the script's start
         self._x_int = self.intention.hand_pos.copy()
         self._v_int = np.zeros(3)
         self._R_int = yaw_matrix(self.intention.hand_yaw)
+
+    @property
+    def torso_yaw(self) -> float:
+        """The torso's yaw now: the script's plus the natural sway."""
+        sway = self.cfg.sway
+        phase = 2.0 * np.pi * self.t / sway.period_s
+        return self.intention.torso_yaw + sway.amplitude_rad * float(np.sin(phase))
 
     # --- state ------------------------------------------------------------------------------
 
@@ -70,14 +95,18 @@ class Partner:
         """End of the grasp: hold from where the hand is, with the load it settled under."""
         self.f_load = np.asarray(load, float)
         self._marker_offset0 = robot_marker - human_marker
+        self._line_yaw0 = _line_yaw(robot_marker, human_marker)
         pos, _, _, _ = self.hand_state()
         self.motion_offset = pos - self.intention.hand_pos
         self._x_int = pos
 
     def object_misalignment(self, robot_marker: np.ndarray, human_marker: np.ndarray) -> float:
+        """How far the robot's grasp is from where the partner expects it: the start's offset
+        between the grasps, turned with the torso's scripted turns."""
         if self._marker_offset0 is None:
             return 0.0
-        return float(np.linalg.norm(robot_marker - human_marker - self._marker_offset0))
+        expected = yaw_matrix(self.intention.turn) @ self._marker_offset0
+        return float(np.linalg.norm(robot_marker - human_marker - expected))
 
     # --- the two loops ----------------------------------------------------------------------
 
@@ -85,7 +114,7 @@ class Partner:
         """Control-rate update of the script: decide to go on or wait, and advance tau."""
         pos, _, _, _ = self.hand_state()
         hand_lag = float(np.linalg.norm(self._x_int - pos))
-        misaligned = self.object_misalignment(robot_marker, human_marker)
+        misaligned = 0.0 if self.intention.turning else self.object_misalignment(robot_marker, human_marker)
         h_tol, o_tol = self.cfg.hand_lag_tolerance_m, self.cfg.object_lag_tolerance_m
         if self.stalled:
             self.stalled = hand_lag > RESUME_FRACTION * h_tol or misaligned > RESUME_FRACTION * o_tol
@@ -94,10 +123,14 @@ class Partner:
         target = 0.0 if self.stalled else 1.0
         self.rate += (target - self.rate) * min(1.0, dt / RATE_TIME_CONSTANT_S)
         self.tau += self.rate * dt
+        self.t += dt
         self.intention = self.motion.at(self.tau)
         self._x_int = self.intention.hand_pos + self.motion_offset
         self._v_int = self.rate * self.intention.hand_vel
-        self._R_int = yaw_matrix(self.intention.hand_yaw)
+        hand_yaw = self.intention.hand_yaw
+        if self.motion.hand_yaw_on_object and self._marker_offset0 is not None:
+            hand_yaw += _line_yaw(robot_marker, human_marker) - self._line_yaw0
+        self._R_int = yaw_matrix(hand_yaw)
         return self.intention
 
     def apply_forces(self) -> None:

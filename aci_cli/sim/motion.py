@@ -4,8 +4,12 @@ A source is indexed by script time tau, not by wall-clock time: the partner adva
 only while the robot keeps up (see ``human.Partner``), so a source says what the partner
 wants, never when it happens.
 
-- ``ScriptedSource``: straight sub-movements with a minimum-jerk profile (mean speed =
-  distance / duration), each followed by a pause, the hand held at a fixed offset from the torso.
+- ``ScriptedSource``: sub-movements with a minimum-jerk profile (mean speed = distance /
+  duration), each followed by a pause: ``move`` (a straight displacement of torso and hand),
+  ``turn`` (the torso yaws about its vertical axis, the hand carried around with it) and
+  ``twist`` (the wrist alone yaws). The hand sits at a fixed offset in the torso frame; its
+  yaw is relative to its grip on the object (``hand_yaw_on_object``): a turn leaves it, a
+  twist changes it.
 - ``RecordedSource``: a CSV in the recorded format, checked and resampled; translated so that
   its first hand sample lands on the scene's grasp point.
 """
@@ -20,7 +24,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from ..config import RecordedMotion, ScenarioError, ScriptedMotion
+from ..config import RecordedMotion, ScenarioError, ScriptedMotion, TurnSegment, TwistSegment
 from .result import MOCAP_COLUMNS
 
 
@@ -33,12 +37,17 @@ class Intention:
     hand_vel: np.ndarray  # d hand_pos / d tau
     segment: int  # -1 before the first sub-movement, n after the last
     moving: bool  # inside a sub-movement (not a pause)
+    turn: float = 0.0  # torso yaw turned by ``turn`` sub-movements so far [rad]
+    turning: bool = False  # inside a ``turn`` sub-movement
 
 
 class MotionSource(ABC):
     duration: float
     segment_names: list[str]
     segment_intervals: list[int | None]
+    # True: ``hand_yaw`` is the yaw of the hand's grip on the object (the partner keeps it as
+    # the object turns, see human.Partner); False: the world yaw to follow (a recording).
+    hand_yaw_on_object: bool = False
 
     @abstractmethod
     def at(self, tau: float) -> Intention: ...
@@ -56,26 +65,44 @@ def _min_jerk(x: float) -> tuple[float, float]:
     return x**3 * (10 - 15 * x + 6 * x**2), 30 * x**2 * (1 - x) ** 2
 
 
+@dataclass(frozen=True)
+class _Row:
+    """One sub-movement on the script's timeline: its start, duration and what it changes."""
+
+    start: float
+    move: float
+    delta: np.ndarray  # torso and hand displacement [m]
+    turn: float  # torso yaw [rad]
+    twist: float  # wrist yaw [rad]
+    at_start: tuple[np.ndarray, float, float]  # (offset, turn, twist) before it
+
+
 class ScriptedSource(MotionSource):
+    hand_yaw_on_object = True
+
     def __init__(
         self, cfg: ScriptedMotion, torso_pos0: np.ndarray, torso_yaw0: float, torso_to_hand: np.ndarray
     ):
         self.torso_pos0 = np.asarray(torso_pos0, float)
         self.yaw = torso_yaw0
-        self.hand_offset = yaw_matrix(torso_yaw0) @ np.asarray(torso_to_hand, float)
+        self.torso_to_hand = np.asarray(torso_to_hand, float)
         self.segment_names = [seg.name for seg in cfg.segments]
         self.segment_intervals = [seg.interval for seg in cfg.segments]
-        # Timeline rows: (start, move duration, displacement, offset at the start).
-        self._rows = []
-        t, offset = cfg.start_pause_s, np.zeros(3)
+        self._rows: list[_Row] = []
+        t, state = cfg.start_pause_s, (np.zeros(3), 0.0, 0.0)
         for seg in cfg.segments:
-            move = seg.distance_m / seg.speed
-            delta = np.asarray(seg.direction) * seg.distance_m
-            self._rows.append((t, move, delta, offset.copy()))
-            t += move + seg.pause_s
-            offset = offset + delta
-        self._end_of_motion = self._rows[-1][0] + self._rows[-1][1]
-        self._starts = [row[0] for row in self._rows]
+            delta, turn, twist = np.zeros(3), 0.0, 0.0
+            if isinstance(seg, TurnSegment):
+                turn = seg.angle_rad
+            elif isinstance(seg, TwistSegment):
+                twist = seg.angle_rad
+            else:
+                delta = np.asarray(seg.direction) * seg.distance_m
+            self._rows.append(_Row(t, seg.move_s, delta, turn, twist, state))
+            t += seg.move_s + seg.pause_s
+            state = (state[0] + delta, state[1] + turn, state[2] + twist)
+        self._end_of_motion = self._rows[-1].start + self._rows[-1].move
+        self._starts = [row.start for row in self._rows]
         self.duration = t
 
     @property
@@ -85,18 +112,27 @@ class ScriptedSource(MotionSource):
 
     def at(self, tau: float) -> Intention:
         i = bisect_right(self._starts, tau) - 1
-        offset, vel, moving = np.zeros(3), np.zeros(3), False
+        offset, turn, twist = np.zeros(3), 0.0, 0.0
+        vel, turn_rate, moving = np.zeros(3), 0.0, False
         if i >= 0:
-            start, move, delta, base = self._rows[i]
-            if tau < start + move:
-                x, dx = _min_jerk((tau - start) / move)
-                offset, vel, moving = base + x * delta, dx * delta / move, True
-            else:
-                offset = base + delta
-                if i == len(self._rows) - 1:
-                    i = len(self._rows)  # the last sub-movement is done
+            row = self._rows[i]
+            base, turn0, twist0 = row.at_start
+            x, dx = (1.0, 0.0) if tau >= row.start + row.move else _min_jerk((tau - row.start) / row.move)
+            offset, turn, twist = base + x * row.delta, turn0 + x * row.turn, twist0 + x * row.twist
+            moving = tau < row.start + row.move
+            if moving:
+                vel, turn_rate = dx * row.delta / row.move, dx * row.turn / row.move
+            elif i == len(self._rows) - 1:
+                i = len(self._rows)  # the last sub-movement is done
         torso = self.torso_pos0 + offset
-        return Intention(torso, self.yaw, torso + self.hand_offset, self.yaw, vel, i, moving)
+        torso_yaw = self.yaw + turn
+        arm = yaw_matrix(torso_yaw) @ self.torso_to_hand
+        # The hand turns with the torso about its vertical axis: v += omega e_z x arm.
+        hand_vel = vel + turn_rate * np.array([-arm[1], arm[0], 0.0])
+        turning = moving and self._rows[i].turn != 0.0
+        return Intention(
+            torso, torso_yaw, torso + arm, self.yaw + twist, hand_vel, i, moving, turn, turning
+        )
 
 
 def read_recorded_motion(path: str | Path) -> pd.DataFrame:

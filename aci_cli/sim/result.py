@@ -10,7 +10,11 @@ import pandas as pd
 TIMESERIES_COLUMNS = (
     "t",  # s since the partner's script started
     "alpha",
-    "zeta",  # Eq. 4 adaptive index; rotation flag (0 until the rotation unit)
+    "zeta",  # Eq. 4 adaptive index; rotation flag (1 while a planned rotation runs)
+    "theta_h_t",  # Alg. 1 inputs as the controller used them: hand yaw relative to the torso,
+    "theta_h_w",  # hand and torso yaw in the world (unwrapped), torso yaw rate (MoCap);
+    "theta_t_w",  # NaN when the rotation unit is disabled
+    "theta_t_w_dot",
     "v_ee_x",
     "v_ee_y",
     "v_ee_z",  # measured tool linear velocity
@@ -66,7 +70,10 @@ class RunResult:
 
     ``events`` are dicts with at least ``t`` and ``kind``; kinds the runner emits:
     ``segment_start`` / ``segment_end`` (with ``segment``, ``name``, ``interval``),
-    ``script_complete``, ``protective_stop`` (with ``force_n``) and ``failure`` (with ``message``).
+    ``script_complete``, ``protective_stop`` (with ``force_n``), ``failure`` (with ``message``),
+    ``rotation_detected`` (with ``torso_yaw``, the detected torso yaw, ``target_pos`` and
+    ``target_yaw``, T_r,des) and ``rotation_end`` (with ``error_m`` and ``error_rad``: the tool
+    against T_r,des when the plan ends, position distance and rotation angle).
     ``failure`` is set when the simulation itself went wrong (NaN, a body flying off).
     """
 

@@ -18,7 +18,8 @@ import numpy as np
 import pandas as pd
 
 from ..config import RecordedMotion, Scenario
-from ..control.interface import CollaborativeInterface
+from ..control.interface import CollaborativeInterface, InterfaceOutput
+from ..control.rotation import BodyYaw, yaw_of
 from ..control.wbc import WholeBodyController
 from ..robot.kairos import N_BASE, default_configuration
 from .human import Partner
@@ -130,6 +131,22 @@ def _limit_base(qdot: np.ndarray, base_speed: float, yaw_rate: float) -> np.ndar
     return qdot
 
 
+def _rotation_event(
+    t: float, out: InterfaceOutput, tool_pos: np.ndarray, tool_rot: np.ndarray
+) -> dict | None:
+    """The ``rotation_detected`` / ``rotation_end`` event of this step, if any (see RunResult)."""
+    if out.rotation_detected:
+        T = out.T_r_des
+        return {"t": t, "kind": "rotation_detected", "torso_yaw": out.theta_t_w,
+                "target_pos": T[:3, 3].tolist(), "target_yaw": yaw_of(T[:3, :3])}
+    if out.rotation_ended:
+        T = out.T_r_des
+        cos = (np.trace(T[:3, :3].T @ tool_rot) - 1.0) / 2.0
+        return {"t": t, "kind": "rotation_end", "error_m": float(np.linalg.norm(tool_pos - T[:3, 3])),
+                "error_rad": float(np.arccos(np.clip(cos, -1.0, 1.0)))}
+    return None
+
+
 def _segment_event(t: float, kind: str, segment: int, motion: MotionSource) -> dict:
     return {
         "t": t,
@@ -190,16 +207,17 @@ def _loop(
     for k in range(n_steps):
         t = k * dt
         q, _ = robot.joint_state()
-        tool_pos, _, v_ee, _ = robot.tool_state()
+        tool_pos, tool_rot, v_ee, _ = robot.tool_state()
         robot_marker, human_marker = obj.markers()
         raw = obj.force_on_tool()
         f = ft.read(raw)
         hand_pos, hand_yaw, hand_v, _ = partner.hand_state()
         intention = partner.intention
-        sample = mocap.observe(t, intention.torso_pos, intention.torso_yaw, hand_pos, hand_yaw, hand_v)
+        sample = mocap.observe(t, intention.torso_pos, partner.torso_yaw, hand_pos, hand_yaw, hand_v)
+        body = BodyYaw(sample.torso_pos, sample.torso_yaw, sample.hand_yaw, sample.torso_yaw_rate)
 
         tic = time.perf_counter()
-        out = interface.step(f, sample.v_h)
+        out = interface.step(f, sample.v_h, body)
         qdot = wbc.step(q, out.x_d_pos, out.x_d_rot, out.xdot_d)
         toc = time.perf_counter()
         controller_wall += toc - tic
@@ -217,6 +235,9 @@ def _loop(
             qdot = np.zeros_like(qdot)
             interface.reset(*robot.tool_state()[:2])  # resume from where the stop held the tool
         robot.command(_limit_base(qdot, safety.base_speed_mps, safety.base_yaw_rate_rad_s), dt)
+        rotation_event = _rotation_event(t, out, tool_pos, tool_rot)
+        if rotation_event is not None:
+            events.append(rotation_event)
 
         intention = partner.advance(dt, robot_marker, human_marker)
         segment, moving = intention.segment, intention.moving
@@ -233,6 +254,9 @@ def _loop(
         row = log[k]
         row[COLUMN["t"]] = t
         row[COLUMN["alpha"]], row[COLUMN["zeta"]] = out.alpha, out.zeta
+        row[COLUMN["theta_h_t"] : COLUMN["theta_t_w_dot"] + 1] = (
+            out.theta_h_t, out.theta_h_w, out.theta_t_w, out.theta_t_w_dot
+        )
         row[COLUMN["v_ee_x"] : COLUMN["v_ee_z"] + 1] = v_ee
         row[COLUMN["v_adm_x"] : COLUMN["v_adm_z"] + 1] = out.v_adm
         row[COLUMN["v_h_x"] : COLUMN["v_h_z"] + 1] = sample.v_h

@@ -3,8 +3,8 @@
 - ``FTSensor``: the force the object exerts on the tool, tared at grasp (the object's
   weight share removed), plus Gaussian noise, through a first-order low-pass filter.
 - ``MoCap``: samples torso and hand at ``rate_hz``, adds noise, smooths the hand velocity
-  (first order, ``velocity_filter_hz``), and delivers each sample ``latency_s`` later;
-  between samples the last delivered one holds.
+  and the torso yaw rate (first order, ``velocity_filter_hz``), and delivers each sample
+  ``latency_s`` later; between samples the last delivered one holds.
 """
 
 from __future__ import annotations
@@ -58,7 +58,8 @@ class MoCap:
         self._prev_hand: np.ndarray | None = None
         self._next_sample_t = 0.0
         self._pending: deque[MoCapSample] = deque()
-        self._prev_torso_yaw: tuple[float, float] | None = None
+        self._yaw_rate = 0.0
+        self._prev_torso_yaw: float | None = None
         self.latest: MoCapSample | None = None
         self.log: list[tuple[float, ...]] = []  # rows of the recorded-motion format
 
@@ -82,11 +83,14 @@ class MoCap:
             self._prev_hand = true_hand
             raw_v = raw_v + rng.normal(0.0, cfg.velocity_noise_mps, 3)
             self._v_h = v_h = self._v_h + self._beta_v * (raw_v - self._v_h)
-            rate = 0.0
+            # The torso yaw rate, like the hand velocity: the rate of the true yaw plus noise,
+            # smoothed (a suit estimates it from its gyros; differencing noisy yaws would not do).
+            raw_rate = 0.0
             if self._prev_torso_yaw is not None:
-                t_prev, yaw_prev = self._prev_torso_yaw
-                rate = float(np.angle(np.exp(1j * (t_yaw - yaw_prev)))) / (t - t_prev)
-            self._prev_torso_yaw = (t, t_yaw)
+                raw_rate = float(np.angle(np.exp(1j * (torso_yaw - self._prev_torso_yaw)))) / self.period
+            self._prev_torso_yaw = torso_yaw
+            raw_rate += rng.normal(0.0, cfg.yaw_rate_noise_rad_s)
+            self._yaw_rate = rate = self._yaw_rate + self._beta_v * (raw_rate - self._yaw_rate)
             self._pending.append(MoCapSample(t, torso, t_yaw, hand, h_yaw, v_h, rate))
             self.log.append((t, *torso, t_yaw, *hand, h_yaw))
         while self._pending and self._pending[0].t + cfg.latency_s <= t + 1e-12:
