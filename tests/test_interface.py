@@ -15,6 +15,7 @@ from aci_cli.config import DEFAULTS_PATH, ControllerConfig
 from aci_cli.control.admittance import Admittance
 from aci_cli.control.interface import CollaborativeInterface, InterfaceOutput
 from aci_cli.control.reference import ReferenceGenerator
+from aci_cli.control.rotation import BodyYaw, rot_z, yaw_of
 from aci_cli.control.translation import ObjectTranslation
 
 DT = 0.002
@@ -22,9 +23,17 @@ P0 = np.array([0.8, 0.0, 1.0])
 X = np.array([1.0, 0.0, 0.0])
 
 
-def controller(kind: str = "aci") -> ControllerConfig:
+def controller(kind: str = "aci", rotation: bool = False) -> ControllerConfig:
     data = yaml.safe_load(DEFAULTS_PATH.read_text())["controller"]
+    data["rotation"]["enabled"] = rotation
     return ControllerConfig.model_validate({**data, "kind": kind})
+
+
+TORSO = np.array([2.3, 0.2, 1.35])
+
+
+def facing_robot(torso_yaw: float = np.pi, hand_yaw: float = np.pi, rate: float = 0.0) -> BodyYaw:
+    return BodyYaw(TORSO, torso_yaw, hand_yaw, rate)
 
 
 def test_chains_admittance_translation_and_reference():
@@ -90,6 +99,58 @@ def test_reset_returns_every_unit_to_rest():
     np.testing.assert_array_equal(out.x_d_pos, np.zeros(3))
     np.testing.assert_array_equal(out.v_adm, np.zeros(3))
     assert out.alpha == 0.0
+
+
+def test_rotation_enabled_needs_the_body_yaws():
+    aci = CollaborativeInterface(controller(rotation=True), DT, P0, np.eye(3))
+    with pytest.raises(ValueError, match="needs body"):
+        aci.step(np.zeros(3), np.zeros(3))
+
+
+def test_without_a_turn_the_rotation_unit_changes_nothing():
+    on = CollaborativeInterface(controller(rotation=True), DT, P0, np.eye(3))
+    off = CollaborativeInterface(controller(), DT, P0, np.eye(3))
+    rng = np.random.default_rng(1)
+    for _ in range(300):  # the hand twists and the torso sways, both below the threshold
+        f, v_h = 5.0 * rng.standard_normal(3), 0.3 * X
+        a = on.step(f, v_h, facing_robot(np.pi + 0.2 * rng.uniform(-1, 1), np.pi + 0.3 * rng.uniform(-1, 1)))
+        b = off.step(f, v_h)
+        assert a.zeta == 0.0 and not a.rotation_detected
+        np.testing.assert_array_equal(a.x_d_pos, b.x_d_pos)
+        np.testing.assert_array_equal(a.xdot_d, b.xdot_d)
+    assert np.isnan(b.theta_h_t) and abs(a.theta_h_t) < 0.4
+
+
+def test_a_detected_turn_moves_x_d_to_T_r_des_then_translation_resumes_from_rest():
+    aci = CollaborativeInterface(controller(rotation=True), DT, P0, np.eye(3))
+    aci.step(np.zeros(3), np.zeros(3), facing_robot())  # records T_r,i^t,i
+    turn = np.pi / 2
+    # The torso turns by 90 deg (hand held by the object), the translation unit still sees a pull.
+    for yaw in np.linspace(np.pi, np.pi + turn, 200):
+        out = aci.step([10.0, 0.0, 0.0], np.zeros(3), facing_robot(yaw, np.pi, 0.5))
+        assert out.zeta == 0.0
+    x_d_before = out.x_d_pos + DT * out.xdot_d[:3]  # x_d(t_k+1): this step's twist is integrated
+    out = aci.step([10.0, 0.0, 0.0], np.zeros(3), facing_robot(np.pi + turn, np.pi, 0.0))
+    assert out.rotation_detected and out.zeta == 1.0
+    # Eq. 6: the start's tool pose relative to the torso, turned with the torso about it.
+    expected = TORSO + rot_z(turn) @ (P0 - TORSO)
+    np.testing.assert_allclose(out.T_r_des[:3, 3], expected, atol=1e-9)
+    assert yaw_of(out.T_r_des[:3, :3]) == pytest.approx(turn)
+    np.testing.assert_allclose(out.x_d_pos, x_d_before, atol=1e-6)  # x_d continuous at the detection
+    steps = 1
+    while not out.rotation_ended:
+        out = aci.step([10.0, 0.0, 0.0], np.zeros(3), facing_robot(np.pi + turn, np.pi, 0.0))
+        assert out.zeta == 1.0 and not out.rotation_detected  # one detection per episode
+        steps += 1
+    plan = aci.rotation
+    assert plan.plan is None and steps == pytest.approx(np.ceil(np.linalg.norm(expected - x_d_before) * 1.5
+                                                                 / plan.cfg.max_speed_mps / DT), abs=1)
+    # Still past the threshold with the torso still: no new detection; translation from rest.
+    out = aci.step([10.0, 0.0, 0.0], np.zeros(3), facing_robot(np.pi + turn, np.pi, 0.0))
+    assert out.zeta == 0.0 and not out.rotation_detected
+    np.testing.assert_allclose(out.x_d_pos, expected, atol=1e-9)
+    np.testing.assert_allclose(out.x_d_rot, rot_z(turn), atol=1e-9)
+    assert np.linalg.norm(out.v_adm) < 10.0 / 6.0 * 2 * DT  # one step of M_adm dv/dt = F from v = 0
 
 
 def _imported_modules(path: Path, package: str) -> list[str]:

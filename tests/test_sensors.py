@@ -90,9 +90,10 @@ def test_ft_zero_noise_is_deterministic():
 
 
 def _mocap(rate_hz=50.0, latency_s=0.03, pos_noise=0.0, vel_noise=0.0, vel_filter_hz=8.0, yaw_noise=0.0,
-           seed=0):
+           seed=0, yaw_rate_noise=0.0):
     cfg = MoCapConfig(rate_hz=rate_hz, latency_s=latency_s, position_noise_m=pos_noise,
-                      velocity_noise_mps=vel_noise, velocity_filter_hz=vel_filter_hz, yaw_noise_rad=yaw_noise)
+                      velocity_noise_mps=vel_noise, velocity_filter_hz=vel_filter_hz, yaw_noise_rad=yaw_noise,
+                      yaw_rate_noise_rad_s=yaw_rate_noise)
     return MoCap(cfg, np.random.default_rng(seed))
 
 
@@ -170,6 +171,22 @@ def test_mocap_torso_yaw_rate():
     mocap = _mocap(rate_hz=50.0, latency_s=0.0)
     seen = _run(mocap, 1e-3, 500)
     assert seen[-1][1].torso_yaw_rate == pytest.approx(0.3, rel=1e-6)
+
+
+def test_mocap_torso_yaw_rate_is_the_filtered_rate_of_the_true_yaw_across_pi():
+    """The rate comes from the true yaw (not from differencing noisy yaws), through +-pi, with its own noise."""
+    mocap = _mocap(rate_hz=60.0, latency_s=0.0, yaw_noise=0.01, yaw_rate_noise=0.005, seed=3)
+    rates = []
+    for k in range(2000):  # 2 s at 1 kHz, the yaw from 3.0 rad through pi at -0.5 rad/s ... wrapped
+        t = k * 1e-3
+        yaw = float(np.angle(np.exp(1j * (3.0 + 0.5 * t))))
+        s = mocap.observe(t, _torso(t), yaw, _hand(t), 0.0, np.zeros(3))
+        if t > 0.5:
+            rates.append(s.torso_yaw_rate)
+    rates = np.array(rates)
+    assert rates.mean() == pytest.approx(0.5, abs=0.002)
+    # differencing yaws with 0.01 rad noise at 60 Hz would give a std of 0.85 rad/s
+    assert 0.0005 < rates.std() < 0.005
 
 
 def test_mocap_velocity_filter_smooths_step():

@@ -59,7 +59,7 @@ class MoCap:
         self._next_sample_t = 0.0
         self._pending: deque[MoCapSample] = deque()
         self._yaw_rate = 0.0
-        self._prev_torso_yaw: float | None = None
+        self._prev_torso_yaw: tuple[float, float] | None = None  # (t, true yaw) of the last sample
         self.latest: MoCapSample | None = None
         self.log: list[tuple[float, ...]] = []  # rows of the recorded-motion format
 
@@ -87,8 +87,9 @@ class MoCap:
             # smoothed (a suit estimates it from its gyros; differencing noisy yaws would not do).
             raw_rate = 0.0
             if self._prev_torso_yaw is not None:
-                raw_rate = float(np.angle(np.exp(1j * (torso_yaw - self._prev_torso_yaw)))) / self.period
-            self._prev_torso_yaw = torso_yaw
+                t_prev, yaw_prev = self._prev_torso_yaw
+                raw_rate = float(np.angle(np.exp(1j * (torso_yaw - yaw_prev)))) / (t - t_prev)
+            self._prev_torso_yaw = (t, torso_yaw)
             raw_rate += rng.normal(0.0, cfg.yaw_rate_noise_rad_s)
             self._yaw_rate = rate = self._yaw_rate + self._beta_v * (raw_rate - self._yaw_rate)
             self._pending.append(MoCapSample(t, torso, t_yaw, hand, h_yaw, v_h, rate))
