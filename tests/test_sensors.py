@@ -174,10 +174,10 @@ def test_mocap_torso_yaw_rate():
 
 
 def test_mocap_torso_yaw_rate_is_the_filtered_rate_of_the_true_yaw_across_pi():
-    """The rate comes from the true yaw (not from differencing noisy yaws), through +-pi, with its own noise."""
+    """The rate of the true yaw (not a difference of noisy yaws), through +-pi, with its own noise."""
     mocap = _mocap(rate_hz=60.0, latency_s=0.0, yaw_noise=0.01, yaw_rate_noise=0.005, seed=3)
     rates = []
-    for k in range(2000):  # 2 s at 1 kHz, the yaw from 3.0 rad through pi at -0.5 rad/s ... wrapped
+    for k in range(2000):  # 2 s at 1 kHz, the yaw from 3.0 rad at +0.5 rad/s, through pi (wrapped)
         t = k * 1e-3
         yaw = float(np.angle(np.exp(1j * (3.0 + 0.5 * t))))
         s = mocap.observe(t, _torso(t), yaw, _hand(t), 0.0, np.zeros(3))
