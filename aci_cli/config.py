@@ -132,7 +132,7 @@ class WBCGains(Strict):
 class RotationConfig(Strict):
     """The Object Rotation unit (Alg. 1 and the cubic plan of Eq. 6); ``enabled: false`` leaves zeta = 0."""
 
-    enabled: bool
+    enabled: Annotated[bool, StrictInput()]
     lower_angle_rad: PositiveFloat
     upper_angle_rad: PositiveFloat
     velocity_rad_s: PositiveFloat

@@ -233,3 +233,21 @@ def test_bad_set_syntax(assignment, fragment):
 def test_error_message_has_file_key_and_reason():
     e = error(ROD, ["object.colour=red"])
     assert str(e).startswith(f"{ROD}: object.colour: unknown key")
+
+
+def test_segment_kinds_default_to_move_and_name_the_bad_kind():
+    turn = "{name: turn, kind: turn, angle_rad: 1.0, yaw_rate_rad_s: 0.5}"
+    s = config.load(ROD, [f"human.motion.segments.1={turn}"])
+    assert s.human.motion.segments[0].kind == "move" and s.human.motion.segments[1].kind == "turn"
+    e = error(ROD, ["human.motion.segments.1.kind=spin"])
+    assert e.key == "human.motion.segments.1.kind" and "'move', 'turn', 'twist'" in e.reason
+    e = error(ROD, ["human.motion.segments.1={name: t, kind: twist, angle_rad: 0.5}"])
+    assert e.key == "human.motion.segments.1" and "exactly one of yaw_rate_rad_s or duration_s" in e.reason
+
+
+def test_rotation_thresholds_must_be_ordered():
+    assert config.load(ROD).controller.rotation.lower_angle_rad == 0.4  # the paper's, from the defaults
+    e = error(ROD, ["controller.rotation.upper_angle_rad=0.3"])
+    assert e.key == "controller.rotation" and "must be >= lower_angle_rad" in e.reason
+    e = error(ROD, ["controller.rotation.enabled=1"])
+    assert e.key == "controller.rotation.enabled"

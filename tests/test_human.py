@@ -167,3 +167,88 @@ def test_object_misalignment_stalls_even_with_free_hand(world):
     # stopped once the hand had carried the object out of line by the tolerance
     assert cfg.object_lag_tolerance_m * 0.9 < moved < cfg.object_lag_tolerance_m + 0.05
     assert log[-1]["tau"] - log[-200]["tau"] < 1e-3
+
+
+# --- turning, twisting, swaying ------------------------------------------------------------------
+
+
+def _turning_human(segments: list[dict], **sway) -> HumanConfig:
+    data = yaml.safe_load(DEFAULTS_PATH.read_text(encoding="utf-8"))["human"]
+    data["sway"].update(sway)
+    data["motion"] = {"kind": "scripted", "start_pause_s": START_PAUSE, "segments": segments}
+    return HumanConfig.model_validate(data)
+
+
+def _yaw_of_hand(partner: Partner) -> float:
+    return partner.hand_state()[1]
+
+
+def _hand_facing_robot(world: World, cfg: HumanConfig, pos: np.ndarray) -> Hand:
+    """A free hand at the partner's yaw (pi): the grip starts as the script says."""
+    col = pb.createCollisionShape(pb.GEOM_SPHERE, radius=HAND_RADIUS_M, physicsClientId=world.client)
+    orn = pb.getQuaternionFromEuler([0.0, 0.0, np.pi])
+    body = pb.createMultiBody(cfg.hand_mass_kg, col, -1, pos.tolist(), orn, physicsClientId=world.client)
+    return Hand(world.client, body)
+
+
+def test_a_turn_keeps_the_hand_on_the_object_and_waits_for_the_robot_to_come_round(world):
+    turn = np.pi / 2
+    cfg = _turning_human([
+        {"name": "turn", "kind": "turn", "angle_rad": turn, "yaw_rate_rad_s": 0.8, "pause_s": 0.5},
+        {"name": "after", "direction": [0, 0, 1], "distance_m": 0.05, "speed_mps": 0.1},
+    ])
+    hand0 = np.array([1.0, 0.0, 1.0])
+    source = _source(cfg, hand0)
+    hand = _hand_facing_robot(world, cfg, source.at(0.0).hand_pos)
+    partner = Partner(cfg, source, hand)
+    # The robot's grasp follows the hand's translation 0.95 m from it, first along -x (it does not
+    # turn the object), later along the start's direction turned by the torso's turn.
+    robot = {"offset": np.array([-0.95, 0.0, 0.0])}
+
+    def markers():
+        pos = hand.state()[0]
+        return pos + robot["offset"], pos
+
+    _settle(world, partner, markers)
+    yaw_hand0 = _yaw_of_hand(partner)
+    turn_end = START_PAUSE + turn / 0.8
+    log = _run(world, partner, markers, turn_end + 0.6)
+    # the torso turned, the hand went round with it, but its yaw stayed where the object holds it
+    assert partner.intention.turn == pytest.approx(turn)
+    assert abs(np.angle(np.exp(1j * (_yaw_of_hand(partner) - yaw_hand0)))) < 0.05
+    torso = partner.intention.torso_pos
+    np.testing.assert_allclose(log[-1]["hand"][:2] - torso[:2], [-0.2, -0.45], atol=0.03)
+    assert not any(row["stalled"] for row in log if row["t"] < turn_end)  # no alignment check in a turn
+    # the robot has not come round: the partner waits in the pause after the turn
+    assert log[-1]["stalled"] and log[-1]["segment"] == 0
+    # the robot comes round (the start's grasp offset turned with the torso): the hand yaw follows
+    # the object's line and the script goes on
+    robot["offset"] = np.array([[0, -1, 0], [1, 0, 0], [0, 0, 1]]) @ robot["offset"]
+    log = _run(world, partner, markers, 2.0)
+    assert not log[-1]["stalled"] and log[-1]["segment"] == 2
+    assert np.angle(np.exp(1j * (_yaw_of_hand(partner) - yaw_hand0 - turn))) == pytest.approx(0.0, abs=0.05)
+
+
+def test_sway_yaws_the_torso_in_real_time_and_leaves_the_hand(world):
+    cfg = _turning_human([{"name": "twist", "kind": "twist", "angle_rad": 0.5, "duration_s": 1.0}],
+                         amplitude_rad=0.2, period_s=2.0)
+    hand0 = np.array([1.0, 0.0, 1.0])
+    source = _source(cfg, hand0)
+    hand = _hand_facing_robot(world, cfg, source.at(0.0).hand_pos)
+    partner = Partner(cfg, source, hand)
+    robot_marker = hand0 - np.array([0.95, 0.0, 0.0])
+
+    def markers():
+        return robot_marker, hand.state()[0]
+
+    _settle(world, partner, markers)
+    yaw_hand0 = _yaw_of_hand(partner)
+    sway = []
+    for _ in range(round(2.0 / DT)):  # one sway period, across the twist
+        _run(world, partner, markers, DT)
+        sway.append(partner.torso_yaw - partner.intention.torso_yaw)
+    assert max(sway) == pytest.approx(0.2, abs=1e-3) and min(sway) == pytest.approx(-0.2, abs=1e-3)
+    assert partner.intention.torso_yaw == np.pi  # the script's torso did not turn
+    np.testing.assert_allclose(partner.hand_state()[0], hand0, atol=5e-3)  # the hand stays
+    twisted = np.angle(np.exp(1j * (_yaw_of_hand(partner) - yaw_hand0)))
+    assert twisted == pytest.approx(0.5, abs=0.05)  # the twist, not the sway

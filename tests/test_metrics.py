@@ -204,3 +204,21 @@ def test_empty_run_gives_nulls(tmp_path):
 def test_missing_column_is_named(tmp_path):
     with pytest.raises(ValueError, match="human_force_n"):
         compute_metrics(run(ts=timeseries().drop(columns=["human_force_n"])), scenario(tmp_path))
+
+
+def test_rotation_detections_and_the_worst_final_error(tmp_path):
+    ev = events() + [
+        {"t": 2.0, "kind": "rotation_detected", "torso_yaw": 1.0, "target_pos": [0, 0, 1], "target_yaw": 0.5},
+        {"t": 3.0, "kind": "rotation_end", "error_m": 0.01, "error_rad": 0.03},
+        {"t": 4.0, "kind": "rotation_detected", "torso_yaw": 0.2, "target_pos": [0, 0, 1], "target_yaw": 0.1},
+        {"t": 5.0, "kind": "rotation_end", "error_m": 0.02, "error_rad": 0.01},
+    ]
+    m = compute_metrics(run(ev=ev), scenario(tmp_path))
+    assert m["rotation_detections"] == 2
+    assert m["rotation_final_error_m"] == 0.02 and m["rotation_final_error_rad"] == 0.03
+
+
+def test_no_rotation_gives_zero_detections_and_null_errors(tmp_path):
+    m = compute_metrics(run(), scenario(tmp_path))
+    assert m["rotation_detections"] == 0
+    assert m["rotation_final_error_m"] is None and m["rotation_final_error_rad"] is None

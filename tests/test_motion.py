@@ -248,3 +248,57 @@ def test_recorded_source_unwraps_yaw(tmp_path):
     src = RecordedSource(RecordedMotion(kind="recorded", file=path), np.zeros(3), rate_hz=100.0)
     yaw_mid = src.at(0.25).hand_yaw
     assert 3.0 < yaw_mid < 3.0 + 2 * np.pi - 6.0 + 1e-9
+
+
+# --- turns and twists ----------------------------------------------------------------------------
+
+
+def _turning_script() -> ScriptedMotion:
+    return ScriptedMotion.model_validate({
+        "kind": "scripted",
+        "start_pause_s": 0.5,
+        "segments": [
+            {"name": "turn", "kind": "turn", "angle_rad": np.pi / 2, "yaw_rate_rad_s": 0.5, "pause_s": 0.5},
+            {"name": "twist", "kind": "twist", "angle_rad": -0.6, "duration_s": 1.0, "pause_s": 0.0},
+            {"name": "go", "direction": [0, 1, 0], "distance_m": 0.2, "speed_mps": 0.1},
+        ],
+    })
+
+
+def test_a_turn_yaws_the_torso_and_carries_the_hand_around_it():
+    source = ScriptedSource(_turning_script(), TORSO0, YAW0, TORSO_TO_HAND)
+    end = 0.5 + np.pi  # the turn's end: pi/2 at a mean 0.5 rad/s
+    mid = source.at(0.5 + np.pi / 2)
+    assert mid.turning and mid.moving and 0 < mid.turn < np.pi / 2
+    done = source.at(end + 0.1)
+    assert not done.turning and done.turn == pytest.approx(np.pi / 2)
+    assert done.torso_yaw == pytest.approx(YAW0 + np.pi / 2)
+    np.testing.assert_allclose(done.torso_pos, TORSO0)  # it turns in place
+    # the hand: at its offset in the torso frame, turned with the torso; its grip yaw unchanged
+    arm = np.diag([-1.0, -1.0, 1.0]) @ TORSO_TO_HAND  # torso yaw pi/2 + pi/2 = pi
+    np.testing.assert_allclose(done.hand_pos - done.torso_pos, arm, atol=1e-12)
+    assert done.hand_yaw == YAW0 and source.hand_yaw_on_object
+    # its velocity is the derivative of its position along the arc
+    h = 1e-5
+    fd = (source.at(0.5 + 1.0 + h).hand_pos - source.at(0.5 + 1.0 - h).hand_pos) / (2 * h)
+    np.testing.assert_allclose(source.at(0.5 + 1.0).hand_vel, fd, atol=1e-6)
+
+
+def test_a_twist_turns_only_the_wrist():
+    source = ScriptedSource(_turning_script(), TORSO0, YAW0, TORSO_TO_HAND)
+    before, after = source.at(0.5 + np.pi + 0.5), source.at(0.5 + np.pi + 0.5 + 1.0)
+    assert after.hand_yaw - before.hand_yaw == pytest.approx(-0.6)
+    assert after.torso_yaw == before.torso_yaw and not source.at(0.5 + np.pi + 1.0).turning
+    np.testing.assert_allclose(after.hand_pos, before.hand_pos)
+    assert source.end_of_motion == pytest.approx(0.5 + np.pi + 0.5 + 1.0 + 2.0)
+
+
+def test_yaw_segments_need_one_pace_and_a_nonzero_angle():
+    from pydantic import ValidationError
+
+    for bad in ({"angle_rad": 0.0, "duration_s": 1.0}, {"angle_rad": 1.0},
+                {"angle_rad": 1.0, "duration_s": 1.0, "yaw_rate_rad_s": 1.0}):
+        with pytest.raises(ValidationError):
+            ScriptedMotion.model_validate(
+                {"kind": "scripted", "segments": [{"name": "t", "kind": "turn", **bad}]}
+            )

@@ -7,7 +7,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from aci_cli.analysis.plots import comparison_figure, run_figure
+from aci_cli.analysis.plots import comparison_figure, rotation_figure, run_figure
 from aci_cli.sim.result import TIMESERIES_COLUMNS
 
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
@@ -79,3 +79,30 @@ def test_comparison_figure_writes_a_png(tmp_path):
 def test_comparison_figure_rejects_nothing_to_compare(tmp_path):
     with pytest.raises(ValueError, match="empty"):
         comparison_figure({}, tmp_path / "x.png", "none")
+
+
+def synthetic_turn(seconds: float = 12.0, dt: float = 0.01) -> pd.DataFrame:
+    """A torso turn of 1.5 rad, detected when it stops, then the planned rotation (Fig. 11's shape)."""
+    ts = synthetic_run("aci", seconds, dt)
+    t = ts["t"].to_numpy()
+    turn = 1.5 * np.clip((t - 2.0) / 3.0, 0.0, 1.0)
+    come_round = 1.5 * np.clip((t - 5.2) / 4.0, 0.0, 1.0)
+    ts["theta_t_w"] = np.pi + turn
+    ts["theta_h_w"] = np.pi + come_round
+    ts["theta_h_t"] = ts["theta_h_w"] - ts["theta_t_w"]
+    ts["theta_t_w_dot"] = np.gradient(ts["theta_t_w"], t)
+    ts["zeta"] = ((t >= 5.2) & (t < 9.2)).astype(float)
+    return ts
+
+
+def test_rotation_figure_writes_the_seven_panels_of_fig_11(tmp_path):
+    path = rotation_figure(synthetic_turn(), tmp_path / "rotation.png", "turn", 0.4, 0.05)
+    assert_png(path, min_bytes=40_000)
+    width, height = (int.from_bytes(path.read_bytes()[i : i + 4], "big") for i in (16, 20))
+    assert height > width  # seven stacked panels
+
+
+def test_rotation_figure_names_the_missing_columns(tmp_path):
+    ts = synthetic_turn().drop(columns=["theta_h_t", "theta_t_w_dot"])
+    with pytest.raises(ValueError, match="theta_h_t, theta_t_w_dot"):
+        rotation_figure(ts, tmp_path / "rotation.png", "turn", 0.4, 0.05)

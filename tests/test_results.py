@@ -171,3 +171,13 @@ def test_run_figure_is_written(tmp_path, scenario):
     out = results.write_run(tmp_path, scenario, make_result(n=500), METRICS, figure=True)
     png = out / "plots" / "run.png"
     assert png.is_file() and png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+@pytest.mark.skipif(not HAVE_PLOTS, reason="aci_cli.analysis.plots not there yet")
+def test_rotation_figure_is_written_when_the_rotation_unit_is_on(tmp_path, scenario):
+    assert scenario.controller.rotation.enabled
+    out = results.write_run(tmp_path / "on", scenario, make_result(n=500), METRICS, figure=True)
+    assert (out / "plots" / "rotation.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    off = config.load(ROD, ["controller.rotation.enabled=false"])
+    out = results.write_run(tmp_path / "off", off, make_result(n=500), METRICS, figure=True)
+    assert (out / "plots" / "run.png").is_file() and not (out / "plots" / "rotation.png").exists()
