@@ -1,17 +1,17 @@
-"""Object Rotation unit: the human rotation-intention detector (Alg. 1) and the cubic plan to T_r,des (Eq. 6).
+r"""Object Rotation unit: the human rotation-intention detector (Alg. 1) and the cubic plan to T_r,des (Eq. 6).
 
 Choices where the paper leaves one open (each is stated again where it is implemented):
 
 - **Latching.** Alg. 1's inner while-loop becomes per-step state: the world yaws
-  :math:`\\theta_{h,l}, \\theta_{t,l}` are latched at the first step with
-  :math:`|\\theta_h^t| >` ``lower_angle_rad`` and kept while it stays above; the first step
+  :math:`\theta_{h,l}, \theta_{t,l}` are latched at the first step with
+  :math:`|\theta_h^t| >` ``lower_angle_rad`` and kept while it stays above; the first step
   back below ends the episode.
-- **One detection per episode.** Alg. 1 holds :math:`\\zeta = 1` for as long as its condition
+- **One detection per episode.** Alg. 1 holds :math:`\zeta = 1` for as long as its condition
   holds; here its first true step is *the* detection (it records :math:`T_{t,det}^w` and
-  starts a plan) and the episode cannot detect again until :math:`|\\theta_h^t|` has fallen
+  starts a plan) and the episode cannot detect again until :math:`|\theta_h^t|` has fallen
   back below ``lower_angle_rad``. Otherwise a partner who keeps still after a turn, before
   the object has come round, would be detected again at every step.
-- **What ends zeta.** :math:`\\zeta = 1` from the detection until the planned motion has
+- **What ends zeta.** :math:`\zeta = 1` from the detection until the planned motion has
   reached :math:`T_{r,des}^w`, then 0. Detections during a plan are ignored.
 - **Where the plan starts.** At the reference :math:`x_d` at the detection, not at the
   measured tool pose: :math:`x_d` stays continuous (no step into the tracking law's
@@ -19,8 +19,8 @@ Choices where the paper leaves one open (each is stated again where it is implem
 - **Yaw only.** MoCap torso poses are position and yaw, so :math:`T_{r,des}^w R_{d}^T` is a
   rotation about the world z axis; the plan interpolates position along a line and yaw about z.
 - **Angle unwrapping.** The world yaws are unwrapped step to step, so a turn through
-  :math:`\\pm\\pi` gives the true :math:`\\Delta_{\\theta_t}`; :math:`\\theta_h^t` is wrapped to
-  :math:`(-\\pi, \\pi]`.
+  :math:`\pm\pi` gives the true :math:`\Delta_{\theta_t}`; :math:`\theta_h^t` is wrapped to
+  :math:`(-\pi, \pi]`.
 """
 
 from __future__ import annotations
@@ -61,13 +61,13 @@ def pose_matrix(pos: npt.ArrayLike, rot: npt.ArrayLike) -> np.ndarray:
 
 @dataclass(frozen=True)
 class BodyYaw:
-    """The MoCap inputs of Alg. 1 at one step (world frame, SI).
+    r"""The MoCap inputs of Alg. 1 at one step (world frame, SI).
 
     Attributes:
         torso_pos: Torso position [m], shape (3,); with ``torso_yaw`` it is the torso pose :math:`T_t^w`.
-        torso_yaw: :math:`\\theta_t^w` [rad].
-        hand_yaw: :math:`\\theta_h^w` [rad].
-        torso_yaw_rate: :math:`\\dot\\theta_t^w` [rad/s].
+        torso_yaw: :math:`\theta_t^w` [rad].
+        hand_yaw: :math:`\theta_h^w` [rad].
+        torso_yaw_rate: :math:`\dot\theta_t^w` [rad/s].
     """
 
     torso_pos: np.ndarray
