@@ -1,4 +1,4 @@
-r"""Object Rotation unit: the human rotation-intention detector (Alg. 1) and the cubic plan to T_r,des (Eq. 6).
+r"""Object Rotation unit: the rotation-intention detector (Alg. 1) and the cubic plan to T_r,des (Eq. 6).
 
 Choices where the paper leaves one open (each is stated again where it is implemented):
 
