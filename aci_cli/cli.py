@@ -52,6 +52,7 @@ RUN_SUMMARY = (
     ("human_effort_pct", "human effort [% max]"),
     ("protective_stops", "protective stops"),
     ("partner_gave_up_s", "partner gave up at [s]"),
+    ("rotation_detections", "rotation detections"),
     ("real_time_factor", "real-time factor"),
     ("controller_median_ms", "controller median [ms]"),
 )

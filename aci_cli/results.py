@@ -7,6 +7,8 @@ Layout of ``<run_dir>/``::
     mocap.csv        the MoCap stream in the recorded-motion format (replayable)
     events.json      segment starts and ends, protective stops, failure
     plots/run.png    velocities, alpha, forces over time
+    plots/rotation.png  the panels of Fig. 11 (zeta, alpha, velocities, yaws), when the rotation unit is on
+                        and the torso or the wrist turned (or a rotation was detected)
     metrics.json     written LAST and atomically: its presence means the run finished
     failure.json     instead of metrics.json when the simulation itself went wrong
 
@@ -29,6 +31,7 @@ from importlib import metadata
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import yaml
 
 from aci_cli import __version__, config
@@ -42,6 +45,16 @@ TIMESERIES = "timeseries.csv"
 MOCAP = "mocap.csv"
 EVENTS = "events.json"
 RUN_FIGURE = Path("plots") / "run.png"
+ROTATION_FIGURE = Path("plots") / "rotation.png"
+TURNED_RAD = 0.1  # a torso or wrist yaw range above this makes the rotation figure worth drawing (1.6 s)
+
+
+def _turned(result: RunResult) -> bool:
+    ts = result.timeseries
+    if any(e.get("kind") == "rotation_detected" for e in result.events):
+        return True
+    columns = [c for c in ("theta_t_w", "theta_h_t") if c in ts]
+    return len(ts) > 0 and any(np.ptp(np.unwrap(ts[c].to_numpy(dtype=float))) > TURNED_RAD for c in columns)
 
 # Distributions whose versions go into every run's meta block.
 PACKAGES = ("pybullet", "pin", "mink", "mujoco", "numpy", "pandas", "qpsolvers", "daqp")
@@ -169,6 +182,12 @@ def write_run(
             if result.failure:
                 title += " (failed)"
             plots.run_figure(result.timeseries, out / RUN_FIGURE, title)
+            rotation = scenario.controller.rotation
+            if rotation.enabled and _turned(result):
+                plots.rotation_figure(
+                    result.timeseries, out / ROTATION_FIGURE, title, rotation.upper_angle_rad,
+                    rotation.velocity_rad_s,
+                )
         except Exception as exc:  # a figure is not worth losing the run's numbers over
             warnings.warn(f"{out / RUN_FIGURE}: figure not written: {exc}", RuntimeWarning, stacklevel=2)
 

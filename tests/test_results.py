@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import importlib.util
 import json
 import math
 from pathlib import Path
@@ -17,9 +16,6 @@ from aci_cli.sim.result import MOCAP_COLUMNS, TIMESERIES_COLUMNS, RunResult
 
 ROOT = Path(__file__).resolve().parents[1]
 ROD = ROOT / "scenarios" / "extremities_rigid_rod.yaml"
-HAVE_PLOTS = importlib.util.find_spec("aci_cli.analysis.plots") is not None
-
-
 def strict_json(path: Path):
     """json.loads that refuses NaN and Infinity, as a strict JSON reader would."""
 
@@ -166,8 +162,22 @@ def test_to_jsonable():
     assert results.to_jsonable(data) == {"a": [1.0, None], "b": [True, None], "c": "/x", "1": None}
 
 
-@pytest.mark.skipif(not HAVE_PLOTS, reason="aci_cli.analysis.plots not there yet")
 def test_run_figure_is_written(tmp_path, scenario):
     out = results.write_run(tmp_path, scenario, make_result(n=500), METRICS, figure=True)
     png = out / "plots" / "run.png"
     assert png.is_file() and png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_rotation_figure_is_written_when_the_rotation_unit_is_on_and_the_torso_turned(tmp_path, scenario):
+    assert scenario.controller.rotation.enabled
+    turned = make_result(n=500)
+    turned.timeseries["theta_t_w"] = np.linspace(np.pi - 0.1, np.pi + 0.5, 500)  # wraps through pi
+    out = results.write_run(tmp_path / "on", scenario, turned, METRICS, figure=True)
+    assert (out / "plots" / "rotation.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    still = make_result(n=500)
+    still.timeseries["theta_t_w"] = np.angle(np.exp(1j * (np.pi + np.linspace(-0.01, 0.01, 500))))  # at +-pi
+    out = results.write_run(tmp_path / "still", scenario, still, METRICS, figure=True)
+    assert (out / "plots" / "run.png").is_file() and not (out / "plots" / "rotation.png").exists()
+    off = config.load(ROD, ["controller.rotation.enabled=false"])
+    out = results.write_run(tmp_path / "off", off, turned, METRICS, figure=True)
+    assert (out / "plots" / "run.png").is_file() and not (out / "plots" / "rotation.png").exists()

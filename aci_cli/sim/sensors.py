@@ -8,7 +8,8 @@
   estimated displacement and its error stays bounded by the position noise. White noise
   added to the velocity instead integrates to a random walk, which a suit whose position
   does not drift cannot produce, and which a mirroring robot follows (measured on the rigid
-  rod with teleop: 0.1-0.4 m in 45 s for 1 mm/s).
+  rod with teleop: 0.1-0.4 m in 45 s for 1 mm/s). The torso yaw rate, only compared with a
+  threshold, is the smoothed rate of the true yaw plus noise.
 """
 
 from __future__ import annotations
@@ -62,7 +63,8 @@ class MoCap:
         self._prev_hand: np.ndarray | None = None
         self._next_sample_t = 0.0
         self._pending: deque[MoCapSample] = deque()
-        self._prev_torso_yaw: tuple[float, float] | None = None
+        self._yaw_rate = 0.0
+        self._prev_torso_yaw: tuple[float, float] | None = None  # (t, true yaw) of the last sample
         self.latest: MoCapSample | None = None
         self.log: list[tuple[float, ...]] = []  # rows of the recorded-motion format
 
@@ -84,11 +86,15 @@ class MoCap:
                 raw_v = (hand - self._prev_hand) / self.period
             self._prev_hand = hand
             self._v_h = v_h = self._v_h + self._beta_v * (raw_v - self._v_h)
-            rate = 0.0
+            # The torso yaw rate, like the hand velocity: the rate of the true yaw plus noise,
+            # smoothed (a suit estimates it from its gyros; differencing noisy yaws would not do).
+            raw_rate = 0.0
             if self._prev_torso_yaw is not None:
                 t_prev, yaw_prev = self._prev_torso_yaw
-                rate = float(np.angle(np.exp(1j * (t_yaw - yaw_prev)))) / (t - t_prev)
-            self._prev_torso_yaw = (t, t_yaw)
+                raw_rate = float(np.angle(np.exp(1j * (torso_yaw - yaw_prev)))) / (t - t_prev)
+            self._prev_torso_yaw = (t, torso_yaw)
+            raw_rate += rng.normal(0.0, cfg.yaw_rate_noise_rad_s)
+            self._yaw_rate = rate = self._yaw_rate + self._beta_v * (raw_rate - self._yaw_rate)
             self._pending.append(MoCapSample(t, torso, t_yaw, hand, h_yaw, v_h, rate))
             self.log.append((t, *torso, t_yaw, *hand, h_yaw))
         while self._pending and self._pending[0].t + cfg.latency_s <= t + 1e-12:
