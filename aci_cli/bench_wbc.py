@@ -117,7 +117,7 @@ def _main() -> None:
     r = bench_wbc(parser.parse_args().steps)
     print(f"WBC step, {r['steps']} closed-loop steps at {r['control_hz']:.0f} Hz on a moving reference")
     print(f"{'':26}{'median':>9}{'p99':>9}{'mean':>9}{'max':>9}  [ms]   RMS error [mm]")
-    for label, p in (("WBC (mink QP + null space)", ""), ("baseline DLS (numpy)", "baseline_")):
+    for label, p in (("WBC (daqp QP + null space)", ""), ("baseline DLS (numpy)", "baseline_")):
         err = r["rms_position_error_m" if not p else "baseline_rms_position_error_m"] * 1e3
         print(
             f"{label:26}{r[p + 'median_ms']:9.3f}{r[p + 'p99_ms']:9.3f}{r[p + 'mean_ms']:9.3f}"

@@ -5,6 +5,8 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass
 
+import mink
+import mujoco
 import numpy as np
 import pinocchio as pin
 import pytest
@@ -201,7 +203,7 @@ def test_null_space_scale():
 
 
 def test_primary_qp_is_eq_1(controller):
-    """The QP's objective is Eq. 1 times dt^2 with mink's variable dq = dt qdot; bounds are the limits."""
+    """The QP's objective is Eq. 1 in qdot; its box is the velocity and position limits."""
     rng = np.random.default_rng(3)
     for q_near_singular in (False, True):
         q = kairos.default_configuration((0.3, -0.2, 0.4))
@@ -211,7 +213,7 @@ def test_primary_qp_is_eq_1(controller):
         p_d = p + rng.normal(scale=0.05, size=3)
         R_d = pin.exp3(rng.normal(scale=0.2, size=3)) @ R
         xdot_d = rng.normal(scale=0.2, size=6)
-        problem = controller.primary_problem(q, p_d, R_d, xdot_d)
+        qp = controller.primary_problem(q, p_d, R_d, xdot_d)
 
         J = tool_jacobian(q)
         k = damping_factor(
@@ -223,14 +225,71 @@ def test_primary_qp_is_eq_1(controller):
         np.testing.assert_allclose(controller.pose_error, e, atol=1e-12)
         W1 = np.diag(GAINS.W1)
         H = J.T @ W1 @ J + k**2 * GAINS.W2 * np.eye(9)
-        c = -DT * J.T @ W1 @ (xdot_d + np.array(GAINS.K) * e)
-        np.testing.assert_allclose(problem.P, H, rtol=1e-9, atol=1e-9)
-        np.testing.assert_allclose(problem.q, c, rtol=1e-9, atol=1e-12)
+        c = -J.T @ W1 @ (xdot_d + np.array(GAINS.K) * e)
+        np.testing.assert_allclose(qp.H, H, rtol=1e-9, atol=1e-9)
+        np.testing.assert_allclose(qp.c, c, rtol=1e-9, atol=1e-9)
 
-        # G dq <= h is exactly the velocity and position box (in dq = dt qdot).
+        # The box is exactly the velocity limits and the position limits with gain 0.95.
+        g = 0.95 / DT
+        np.testing.assert_allclose(qp.lower, np.maximum(-QDOT_MAX, g * (Q_MIN - q)), rtol=1e-15)
+        np.testing.assert_allclose(qp.upper, np.minimum(QDOT_MAX, g * (Q_MAX - q)), rtol=1e-15)
+
+
+class _TwistTracking(mink.Task):
+    """Eq. 1's tracking term as a mink task, residual J dq - dt (xdot_d + K (x_d - x)): the reference."""
+
+    def __init__(self, model, K, cost, dt):
+        super().__init__(cost=np.asarray(cost, float), gain=1.0, lm_damping=0.0)
+        self.body = model.body(kairos.TOOL_FRAME).id
+        self.K, self.dt = np.asarray(K, float), dt
+        self.reference = (np.zeros(3), np.eye(3), np.zeros(6))
+
+    def compute_error(self, configuration):
+        p_d, R_d, xdot_d = self.reference
+        data = configuration.data
+        e = np.concatenate([p_d - data.xpos[self.body], pin.log3(R_d @ data.xmat[self.body].reshape(3, 3).T)])
+        return -self.dt * (xdot_d + self.K * e)
+
+    def compute_jacobian(self, configuration):
+        jac = np.zeros((6, configuration.model.nv))
+        mujoco.mj_jacBody(configuration.model, configuration.data, jac[:3], jac[3:], self.body)
+        return jac
+
+
+def test_primary_solution_is_mink_solve_ik(controller):
+    """qdot_1 is mink's solve_ik (MuJoCo kinematics, qpsolvers/daqp, G dq <= h limits), to 1e-8."""
+    model = kairos.load_mujoco()
+    configuration = mink.Configuration(model)
+    tracking = _TwistTracking(model, GAINS.K, np.sqrt(GAINS.W1), DT)
+    damping = mink.DampingTask(model, cost=GAINS.damping_min)
+    limits = [
+        mink.ConfigurationLimit(model, gain=0.95),
+        mink.VelocityLimit(model, dict(zip(kairos.JOINTS, QDOT_MAX, strict=True))),
+    ]
+    rng = np.random.default_rng(11)
+    active = 0
+    for i in range(40):
+        q = kairos.default_configuration(tuple(rng.uniform(-1.0, 1.0, 3)))
+        q[kairos.N_BASE :] += rng.normal(scale=0.3, size=6)
+        if i % 4 == 0:
+            q[WRIST_2] = rng.uniform(-0.01, 0.01)  # k > k_min
+        if i % 4 == 1:
+            j = rng.integers(kairos.N_BASE, kairos.N_JOINTS)  # a position limit binds
+            q[j] = Q_MAX[j] - 1e-4 if rng.random() < 0.5 else Q_MIN[j] + 1e-4
+        p, R = tool_pose(q)
+        p_d = p + rng.normal(scale=0.05, size=3)
+        R_d = pin.exp3(rng.normal(scale=0.2, size=3)) @ R
+        xdot_d = rng.normal(scale=0.5, size=6) * (3.0 if i % 4 == 2 else 1.0)  # a velocity limit binds
+        controller.step(q, p_d, R_d, xdot_d)
+
+        tracking.reference = (p_d, R_d, xdot_d)
+        damping.cost[:] = controller.damping_factor * np.sqrt(GAINS.W2)
+        configuration.update(q)
+        v = mink.solve_ik(configuration, [tracking, damping], DT, "daqp", damping=0.0, limits=limits)
+        np.testing.assert_allclose(controller.qdot_primary, v, atol=1e-8, err_msg=f"state {i}")
         lower, upper = controller.velocity_bounds(q)
-        for dq, inside in ((DT * upper, True), (DT * lower, True), (DT * upper * 1.01 + 1e-9, False)):
-            assert np.all(problem.G @ dq <= problem.h + 1e-12) == inside
+        active += bool(np.any(np.isclose(v, lower) | np.isclose(v, upper)))
+    assert active >= 5  # the comparison covers solutions on the limits, not only interior ones
 
 
 def test_primary_solution_is_the_weighted_damped_least_squares(controller):

@@ -1,1 +1,1 @@
-"""Controller: simulator-free units of the paper's Fig. 2 (numpy, pinocchio, mink only)."""
+"""Controller: simulator-free units of the paper's Fig. 2 (numpy, pinocchio, daqp only)."""

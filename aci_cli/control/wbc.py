@@ -1,4 +1,4 @@
-"""Whole-body controller (Eqs. 1-2): one mink/daqp QP for tool tracking, posture in its null space.
+"""Whole-body controller (Eqs. 1-2): one daqp QP for tool tracking, posture in its null space.
 
 Simulator-free: it takes the joint configuration and a tool reference and returns joint
 velocities, in the joint order of :mod:`aci_cli.robot.kairos` (base x, y, yaw, six UR16e joints).
@@ -7,16 +7,15 @@ velocities, in the joint order of :mod:`aci_cli.robot.kairos` (base x, y, yaw, s
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
-import mink
+import daqp
 import numpy as np
 import pinocchio as pin
-import qpsolvers
 import yaml
 
 from ..config import DEFAULTS_PATH, WBCGains
 from ..robot import kairos
-from .tracking_task import TwistTrackingTask
 
 # The QP's position limit lets a joint cover this fraction of its remaining range per step.
 POSITION_LIMIT_GAIN = 0.95
@@ -24,10 +23,22 @@ POSITION_LIMIT_GAIN = 0.95
 ROTATION_TOL = 1e-6
 # Singular values of J below this (relative to the largest) count as zero in J^+ J.
 NULL_SPACE_RCOND = 1e-9
+_EYE3 = np.eye(3)
 
 
 class WBCError(RuntimeError):
     """The whole-body controller could not produce joint velocities (its QP is infeasible)."""
+
+
+@dataclass(frozen=True)
+class PrimaryQP:
+    r"""The QP of Eq. 1 in :math:`\dot q`: minimise :math:`\tfrac12 \dot q^T H \dot q + c^T \dot q`
+    subject to ``lower <= qdot <= upper``."""
+
+    H: np.ndarray
+    c: np.ndarray
+    lower: np.ndarray
+    upper: np.ndarray
 
 
 def default_wbc_gains() -> WBCGains:
@@ -123,7 +134,7 @@ def null_space_scale(qdot_1: np.ndarray, d: np.ndarray, lower: np.ndarray, upper
 class WholeBodyController:
     r"""Whole-body velocity controller of the Kairos (paper Section III.A, Eqs. 1-2).
 
-    **Primary task (Eq. 1)**: one QP per step, built with mink and solved by daqp,
+    **Primary task (Eq. 1)**: one QP per step, solved by daqp,
 
     .. math::
 
@@ -135,12 +146,17 @@ class WholeBodyController:
 
     where :math:`J` is the world-aligned 6x9 Jacobian of the tool frame (linear rows, then
     angular), :math:`x_d \ominus x = [p_d - p, \log_3(R_d R^T)]`, :math:`K`, :math:`W_1`
-    diagonal, :math:`W_2 = w_2 I`, the velocity limits are the URDF's (mink
-    ``VelocityLimit``) and the position limits mink's ``ConfigurationLimit`` with
-    :math:`\gamma` = :data:`POSITION_LIMIT_GAIN`. mink's variable is
-    :math:`\Delta q = dt\,\dot q`, so the QP is Eq. 1 scaled by :math:`dt^2` (same minimiser).
+    diagonal, :math:`W_2 = w_2 I`, the velocity limits are the URDF's and the position limits
+    have the gain :math:`\gamma` = :data:`POSITION_LIMIT_GAIN`. Both limits are boxes on
+    :math:`\dot q`, so the QP is :math:`\tfrac12 \dot q^T H \dot q + c^T \dot q` with
+    :math:`H = J^T W_1 J + k^2 W_2`, :math:`c = -J^T W_1 (\dot x_d + K (x_d \ominus x))` over
+    one box (:meth:`velocity_bounds`), given to daqp as simple bounds. It is mink's
+    ``solve_ik`` with a twist-tracking task, a ``DampingTask``, ``ConfigurationLimit`` (gain
+    :math:`\gamma`) and ``VelocityLimit`` (whose variable :math:`\Delta q = dt\,\dot q` scales the
+    objective by :math:`dt^2`, same minimiser; tests/test_wbc.py checks the two agree), built
+    here from one pinocchio pass per step instead of a MuJoCo one plus a pinocchio one.
     The damping factor rises as the arm's manipulability index
-    :math:`w = \sqrt{\det(J_a J_a^T)}` (pinocchio, arm columns of :math:`J` only) falls below
+    :math:`w = \sqrt{\det(J_a J_a^T)}` (arm columns of :math:`J` only) falls below
     :math:`w_0`: :math:`k = k_{min} + (k_{max} - k_{min})(1 - w/w_0)^2` for :math:`w < w_0`,
     else :math:`k_{min}` (:func:`damping_factor`).
 
@@ -153,10 +169,9 @@ class WholeBodyController:
         W_3 = \mathrm{diag}(W_{3,base} \mathbf 1_3, W_{3,arm} \mathbf 1_6), \qquad
         q_{def} = (q_{base}, q_{def,arm}),
 
-    projected into the null space of the primary task with :math:`N = I - J^+ J` (pinocchio
-    Jacobian, ``LOCAL_WORLD_ALIGNED`` at the tool frame) and scaled by the largest
-    :math:`s \in [0, 1]` for which :math:`\dot q_1 + s N \dot q_2` still satisfies the QP's
-    velocity and position bounds:
+    projected into the null space of the primary task with :math:`N = I - J^+ J` (the same
+    Jacobian) and scaled by the largest :math:`s \in [0, 1]` for which
+    :math:`\dot q_1 + s N \dot q_2` still satisfies the QP's velocity and position bounds:
 
     .. math::  \dot q_d = \dot q_1 + s\, N \dot q_2 .
 
@@ -191,32 +206,24 @@ class WholeBodyController:
         self.gains = gains
         self.dt = float(dt)
 
-        # pinocchio: the controller's kinematics (pose, J for N and w).
+        # pinocchio: the controller's kinematics (pose, J for the QP, N and w).
         self._pin_model = kairos.load_pinocchio()
         self._pin_data = self._pin_model.createData()
         if not self._pin_model.existFrame(kairos.TOOL_FRAME):
             raise RuntimeError(f"frame {kairos.TOOL_FRAME!r} is not in {kairos.URDF_PATH}")
         self._tool_id = self._pin_model.getFrameId(kairos.TOOL_FRAME)
+        self._J = np.zeros((6, kairos.N_JOINTS))
 
-        # mink: the QP of the primary task.
-        mj_model = kairos.load_mujoco()
-        self._configuration = mink.Configuration(mj_model)
+        # Eq. 1 constants.
+        n, nb = kairos.N_JOINTS, kairos.N_BASE
+        self._K = np.asarray(gains.K, dtype=float)
         self._sqrt_w1 = np.sqrt(np.asarray(gains.W1, dtype=float))
-        self._sqrt_w2 = math.sqrt(gains.W2)
-        self._tracking = TwistTrackingTask(
-            mj_model, kairos.TOOL_FRAME, K=gains.K, cost=self._sqrt_w1, dt=self.dt
-        )
-        self._damping_task = mink.DampingTask(mj_model, cost=gains.damping_min * self._sqrt_w2)
-        self._tasks = [self._tracking, self._damping_task]
-        q_min, q_max, qdot_max = kairos.joint_limits()
-        self._q_min, self._q_max, self._qdot_max = q_min, q_max, qdot_max
-        self._limits = [
-            mink.ConfigurationLimit(mj_model, gain=POSITION_LIMIT_GAIN),
-            mink.VelocityLimit(mj_model, dict(zip(kairos.JOINTS, qdot_max, strict=True))),
-        ]
+        self._q_min, self._q_max, self._qdot_max = kairos.joint_limits()
+        # daqp: no general constraint rows, the n bounds are simple bounds (inequalities).
+        self._no_rows = np.zeros((0, n))
+        self._sense = np.zeros(n, dtype=np.intc)
 
         # Secondary task constants.
-        n, nb = kairos.N_JOINTS, kairos.N_BASE
         self._w3 = np.array([gains.W3_base] * nb + [gains.W3_arm] * (n - nb))
         self._q_def = np.zeros(n)
         self._q_def[nb:] = gains.q_def_arm
@@ -236,7 +243,7 @@ class WholeBodyController:
             raise ValueError(
                 f"q must have shape ({kairos.N_JOINTS},) in order {kairos.JOINTS}, got {q.shape}"
             )
-        if not np.all(np.isfinite(q)):
+        if not np.isfinite(q).all():
             raise ValueError(f"q contains NaN or inf: {q}")
         return q
 
@@ -250,11 +257,26 @@ class WholeBodyController:
         for name, value, shape in (("x_d_pos", pos, (3,)), ("x_d_rot", rot, (3, 3)), ("xdot_d", twist, (6,))):
             if value.shape != shape:
                 raise ValueError(f"{name} must have shape {shape}, got {value.shape}")
-            if not np.all(np.isfinite(value)):
+            if not np.isfinite(value).all():
                 raise ValueError(f"{name} contains NaN or inf: {value}")
-        if np.abs(rot @ rot.T - np.eye(3)).max() > ROTATION_TOL or np.linalg.det(rot) < 0.0:
-            raise ValueError(f"x_d_rot must be a rotation matrix (R R^T = I, det R = +1), got {rot.tolist()}")
+        # R R^T = I and det R = +1 (cofactor expansion on floats: np.linalg.det costs 10x more).
+        r = rot.tolist()
+        det = (
+            r[0][0] * (r[1][1] * r[2][2] - r[1][2] * r[2][1])
+            - r[0][1] * (r[1][0] * r[2][2] - r[1][2] * r[2][0])
+            + r[0][2] * (r[1][0] * r[2][1] - r[1][1] * r[2][0])
+        )
+        if np.abs(rot @ rot.T - _EYE3).max() > ROTATION_TOL or det < 0.0:
+            raise ValueError(f"x_d_rot must be a rotation matrix (R R^T = I, det R = +1), got {r}")
         return pos, rot, twist
+
+    def _kinematics(self, q: np.ndarray) -> pin.SE3:
+        """One pinocchio pass at ``q``: the tool placement (returned) and its Jacobian (``self._J``)."""
+        model, data = self._pin_model, self._pin_data
+        pin.computeJointJacobians(model, data, q)
+        T = pin.updateFramePlacement(model, data, self._tool_id)
+        self._J = pin.getFrameJacobian(model, data, self._tool_id, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED)
+        return T
 
     def tool_pose(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """World pose (position (3,), rotation matrix (3, 3)) of the tool frame at ``q``."""
@@ -265,11 +287,8 @@ class WholeBodyController:
 
     def jacobian(self, q: np.ndarray) -> np.ndarray:
         """World-aligned 6x9 tool Jacobian [linear; angular] at ``q`` (pinocchio, LOCAL_WORLD_ALIGNED)."""
-        q = self._check_q(q)
-        pin.computeJointJacobians(self._pin_model, self._pin_data, q)
-        return pin.getFrameJacobian(
-            self._pin_model, self._pin_data, self._tool_id, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
-        )
+        self._kinematics(self._check_q(q))
+        return self._J.copy()
 
     def velocity_bounds(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         r"""The box the QP enforces on :math:`\dot q` at ``q``: velocity and position limits combined.
@@ -286,27 +305,30 @@ class WholeBodyController:
 
     def primary_problem(
         self, q: np.ndarray, x_d_pos: np.ndarray, x_d_rot: np.ndarray, xdot_d: np.ndarray
-    ) -> qpsolvers.Problem:
-        r"""The QP of Eq. 1 at ``q`` in mink's variable :math:`\Delta q = dt\,\dot q`.
+    ) -> PrimaryQP:
+        r"""The QP of Eq. 1 at ``q``: :math:`H = J^T W_1 J + k^2 W_2`,
+        :math:`c = -J^T W_1 (\dot x_d + K (x_d \ominus x))`, the box of :meth:`velocity_bounds`.
 
-        Sets :attr:`manipulability`, :attr:`damping_factor` and :attr:`pose_error`. Its
-        objective is :math:`\tfrac12 \Delta q^T H \Delta q + c^T \Delta q` with
-        :math:`H = J^T W_1 J + k^2 W_2`, :math:`c = -dt\,J^T W_1 (\dot x_d + K (x_d \ominus x))`.
+        Sets :attr:`manipulability`, :attr:`damping_factor` and :attr:`pose_error`.
         """
         q = self._check_q(q)
-        self._tracking.set_reference(*self._check_reference(x_d_pos, x_d_rot, xdot_d))
+        pos_d, rot_d, twist_d = self._check_reference(x_d_pos, x_d_rot, xdot_d)
         g = self.gains
-        # pinocchio: the arm's manipulability -> k.
-        J = self.jacobian(q)
+        T = self._kinematics(q)
+        J = self._J
         w = manipulability(J[:, kairos.N_BASE :])
         k = damping_factor(w, g.damping_min, g.damping_max, g.manipulability_threshold)
         self.manipulability, self.damping_factor = w, k
-        self._damping_task.cost[:] = k * self._sqrt_w2
-        # mink: tasks and limits at q.
-        configuration = self._configuration
-        configuration.update(q)
-        self.pose_error = self._tracking.pose_error(configuration).copy()
-        return mink.build_ik(configuration, self._tasks, self.dt, damping=0.0, limits=self._limits)
+        e = np.empty(6)
+        e[:3] = pos_d - T.translation
+        e[3:] = pin.log3(rot_d @ T.rotation.T)
+        self.pose_error = e
+        Jw = self._sqrt_w1[:, None] * J  # W1^(1/2) J
+        H = Jw.T @ Jw
+        H.flat[:: H.shape[0] + 1] += k * k * g.W2
+        c = -(self._sqrt_w1 * (twist_d + self._K * e)) @ Jw
+        lower, upper = self.velocity_bounds(q)
+        return PrimaryQP(H, c, lower, upper)
 
     def step(self, q: np.ndarray, x_d_pos: np.ndarray, x_d_rot: np.ndarray, xdot_d: np.ndarray) -> np.ndarray:
         """Desired joint velocities for one control period.
@@ -327,9 +349,9 @@ class WholeBodyController:
                 one step at maximum velocity).
         """
         q = self._check_q(q)
-        problem = self.primary_problem(q, x_d_pos, x_d_rot, xdot_d)
-        result = qpsolvers.solve_problem(problem, solver="daqp")
-        if not result.found or result.x is None:
+        qp = self.primary_problem(q, x_d_pos, x_d_rot, xdot_d)
+        x, _, exitflag, _ = daqp.solve(qp.H, qp.c, self._no_rows, qp.upper, qp.lower, self._sense)
+        if exitflag < 1:
             outside = [
                 f"{name} = {value:.4f} not in [{lo:.4f}, {hi:.4f}]"
                 for name, value, lo, hi in zip(kairos.JOINTS, q, self._q_min, self._q_max, strict=True)
@@ -341,10 +363,9 @@ class WholeBodyController:
                 if outside
                 else f"q = {q.tolist()} is within its limits"
             )
-            raise WBCError(f"primary-task QP (daqp) found no solution: {reason}")
-        lower, upper = self.velocity_bounds(q)
+            raise WBCError(f"primary-task QP (daqp, exit flag {exitflag}) found no solution: {reason}")
         # The QP satisfies the bounds up to the solver's tolerance; clip that residue away.
-        qdot_1 = np.clip(result.x / self.dt, lower, upper)
+        qdot_1 = np.clip(x, qp.lower, qp.upper)
         self.qdot_primary = qdot_1
 
         # Secondary task in the null space of the primary one. N from the W1-weighted J (same
@@ -355,10 +376,7 @@ class WholeBodyController:
         qdot_2 = g.posture_gain * self._w3 * (self._q_def - q)
         k = self.damping_factor
         mu = (k * k - g.damping_min**2) * g.W2
-        J = pin.getFrameJacobian(
-            self._pin_model, self._pin_data, self._tool_id, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
-        )
-        d = null_space_projector(self._sqrt_w1[:, None] * J, mu) @ qdot_2
-        s = null_space_scale(qdot_1, d, lower, upper)
+        d = null_space_projector(self._sqrt_w1[:, None] * self._J, mu) @ qdot_2
+        s = null_space_scale(qdot_1, d, qp.lower, qp.upper)
         self.null_space_scale = s
         return qdot_1 + s * d

@@ -110,4 +110,6 @@ class Partner:
         self.force = _saturate(force, arm.max_force_n)
         R = np.array(pb.getMatrixFromQuaternion(orn)).reshape(3, 3)
         torque = arm.rot_stiffness_nm_rad * _rotation_log(self._R_int @ R.T) - arm.rot_damping_nms_rad * ang
-        self.hand.push(self.force - self.cfg.hand_mass_kg * GRAVITY, _saturate(torque, arm.max_torque_nm))
+        self.hand.push(
+            self.force - self.cfg.hand_mass_kg * GRAVITY, _saturate(torque, arm.max_torque_nm), pos
+        )

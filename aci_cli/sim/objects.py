@@ -3,7 +3,9 @@
 - ``rigid_rod``: one box welded to the tool and to the hand: transmits every wrench.
 - ``rope``: a chain of capsules joined by point-to-point constraints (no bending or
   torsion stiffness), hung with its slack as a sag between the grasps: it transmits
-  no force while slack, pulls when taut and never pushes.
+  no force while slack, pulls when taut and never pushes. The capsules are plain rigid
+  bodies (maximal coordinates): Bullet solves their point-to-point constraints more
+  cheaply than those between one-body multibodies.
 
 ``force_on_tool()`` is the force the object exerts on the robot (world frame): what an
 ideal F/T sensor between tool and object reads.
@@ -41,8 +43,13 @@ class Hand:
             pos, orn, lin, ang = st[0], st[1], st[6], st[7]
         return np.array(pos), orn, np.array(lin), np.array(ang)
 
-    def push(self, force: np.ndarray, torque: np.ndarray) -> None:
-        pos = self.state()[0]
+    def push(self, force: np.ndarray, torque: np.ndarray, pos: np.ndarray | None = None) -> None:
+        """Apply a force at the hand's centre and a torque, world frame, for the next physics step.
+
+        ``pos``: the hand's position if already read this step (else it is read).
+        """
+        if pos is None:
+            pos = self.state()[0]
         pb.applyExternalForce(
             self.body, self.link, force.tolist(), pos.tolist(), pb.WORLD_FRAME, physicsClientId=self.client
         )
@@ -242,7 +249,13 @@ class RopeObject(SimObject):
         )
         for a, b in zip(pts[:-1], pts[1:], strict=True):
             body = pb.createMultiBody(
-                mass, col, vis, ((a + b) / 2).tolist(), _quat_z_to(b - a), physicsClientId=client
+                mass,
+                col,
+                vis,
+                ((a + b) / 2).tolist(),
+                _quat_z_to(b - a),
+                useMaximalCoordinates=True,
+                physicsClientId=client,
             )
             pb.changeDynamics(body, -1, linearDamping=0.3, angularDamping=0.3, physicsClientId=client)
             self.bodies.append(body)
@@ -285,15 +298,16 @@ class RopeObject(SimObject):
             [0, 0, -self.half],
             physicsClientId=client,
         )
+        # The hand (a multibody) is the parent: PyBullet joins a multibody to a rigid body, not the reverse.
         self.hand_constraint = pb.createConstraint(
-            self.bodies[-1],
-            -1,
             hand_body,
+            -1,
+            self.bodies[-1],
             -1,
             pb.JOINT_POINT2POINT,
             [0, 0, 0],
-            [0, 0, self.half],
             [0, 0, 0],
+            [0, 0, self.half],
             physicsClientId=client,
         )
         for cid in (self.tool_constraint, self.hand_constraint):

@@ -1,28 +1,18 @@
 """The simulated Kairos: joints driven in velocity by the whole-body controller; tool pose and twist.
 
-The URDF's fixed links are merged into their parents for speed, so the tool frame is
-rebuilt from the wrist_3 link frame and the fixed wrist-to-tool placement that
-pinocchio reads from the same URDF.
+The URDF's fixed links are merged into their parents for speed, so the tool frame is not a
+PyBullet link: its pose and twist come from pinocchio's kinematics of the same URDF at the
+joint state PyBullet reports (the forward kinematics PyBullet would run, without the calls).
 """
 
 from __future__ import annotations
 
 import numpy as np
+import pinocchio as pin
 import pybullet as pb
 
 from ..robot.kairos import ARM_JOINTS, JOINTS, TOOL_FRAME, load_pinocchio
 from ..robot.pybullet_loader import load_pybullet
-
-
-def _wrist_to_tool() -> tuple[np.ndarray, np.ndarray]:
-    model = load_pinocchio()
-    placement = model.frames[model.getFrameId(TOOL_FRAME)].placement
-    return np.array(placement.translation), np.array(placement.rotation)
-
-
-def quat_to_matrix(quat) -> np.ndarray:
-    return np.array(pb.getMatrixFromQuaternion(quat)).reshape(3, 3)
-
 
 POSITION_GAIN = 0.3  # PyBullet's joint servo, on the integral of the commanded velocity
 VELOCITY_GAIN = 1.0
@@ -45,10 +35,13 @@ class SimRobot:
         self.body = kairos.body
         self.joints = list(kairos.joint_indices)
         self.wrist_link = kairos.link_index[ARM_JOINTS[-1].replace("_joint", "_link")]
-        self._p_wt, self._R_wt = _wrist_to_tool()
+        self._pin_model = load_pinocchio()
+        self._pin_data = self._pin_model.createData()
+        self._tool_id = self._pin_model.getFrameId(TOOL_FRAME)
         self.effort = np.array(
             [pb.getJointInfo(self.body, j, physicsClientId=client)[10] for j in self.joints]
         )
+        self._effort = self.effort.tolist()
         for j, qj in zip(self.joints, q0, strict=True):
             pb.resetJointState(self.body, j, float(qj), 0.0, physicsClientId=client)
         for link in range(-1, pb.getNumJoints(self.body, physicsClientId=client)):
@@ -58,8 +51,10 @@ class SimRobot:
         self._gains = ([POSITION_GAIN] * n, [VELOCITY_GAIN] * n)
         self.command(np.zeros(n), 0.0)
 
-    def command(self, qdot: np.ndarray, dt: float) -> None:
-        q, _ = self.joint_state()
+    def command(self, qdot: np.ndarray, dt: float, q: np.ndarray | None = None) -> None:
+        """Hold ``qdot`` until the next call; ``q`` is the joint state if already read this step."""
+        if q is None:
+            q, _ = self.joint_state()
         self.q_ref = np.clip(self.q_ref + qdot * dt, q - MAX_SERVO_LAG, q + MAX_SERVO_LAG)
         pb.setJointMotorControlArray(
             self.body,
@@ -67,7 +62,7 @@ class SimRobot:
             pb.POSITION_CONTROL,
             targetPositions=self.q_ref.tolist(),
             targetVelocities=qdot.tolist(),
-            forces=self.effort.tolist(),
+            forces=self._effort,
             positionGains=self._gains[0],
             velocityGains=self._gains[1],
             physicsClientId=self.client,
@@ -86,14 +81,20 @@ class SimRobot:
             physicsClientId=self.client,
         )
 
-    def tool_state(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-        """Tool position, rotation, linear and angular velocity, world frame."""
-        state = self.wrist_link_state()
-        R_w = quat_to_matrix(state[5])
-        p = np.array(state[4]) + R_w @ self._p_wt
-        omega = np.array(state[7])
-        v = np.array(state[6]) + np.cross(omega, p - np.array(state[0]))  # state[6] is at the CoM
-        return p, R_w @ self._R_wt, v, omega
+    def tool_state(
+        self, q: np.ndarray | None = None, qd: np.ndarray | None = None
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """Tool position, rotation, linear and angular velocity, world frame.
+
+        ``q, qd``: the joint state if already read this step (else it is read).
+        """
+        if q is None or qd is None:
+            q, qd = self.joint_state()
+        model, data = self._pin_model, self._pin_data
+        pin.forwardKinematics(model, data, q, qd)
+        T = pin.updateFramePlacement(model, data, self._tool_id)
+        twist = pin.getFrameVelocity(model, data, self._tool_id, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED)
+        return T.translation.copy(), T.rotation.copy(), twist.linear.copy(), twist.angular.copy()
 
     def attach_point(self) -> tuple[int, int, tuple, tuple]:
         """(body, link, com_position, com_orientation) of the link that carries the tool."""

@@ -111,7 +111,7 @@ def _settle(scene: Scene, wbc: WholeBodyController, steps: int, dt: float) -> tu
     raw, arm = [], []
     for k in range(steps):
         q, _ = scene.robot.joint_state()
-        scene.robot.command(wbc.step(q, tool_pos, tool_rot, zero), dt)
+        scene.robot.command(wbc.step(q, tool_pos, tool_rot, zero), dt, q)
         scene.step_physics()
         if k >= steps // 2:
             raw.append(scene.object.force_on_tool())
@@ -189,8 +189,8 @@ def _loop(
     k = 0
     for k in range(n_steps):
         t = k * dt
-        q, _ = robot.joint_state()
-        tool_pos, _, v_ee, _ = robot.tool_state()
+        q, qd = robot.joint_state()
+        tool_pos, _, v_ee, _ = robot.tool_state(q, qd)
         robot_marker, human_marker = obj.markers()
         raw = obj.force_on_tool()
         f = ft.read(raw)
@@ -216,7 +216,7 @@ def _loop(
         if stopped:
             qdot = np.zeros_like(qdot)
             interface.reset(*robot.tool_state()[:2])  # resume from where the stop held the tool
-        robot.command(_limit_base(qdot, safety.base_speed_mps, safety.base_yaw_rate_rad_s), dt)
+        robot.command(_limit_base(qdot, safety.base_speed_mps, safety.base_yaw_rate_rad_s), dt, q)
 
         intention = partner.advance(dt, robot_marker, human_marker)
         segment, moving = intention.segment, intention.moving

@@ -1,0 +1,39 @@
+"""The simulated Kairos: its tool state (pinocchio at the joint state) against PyBullet's own link state."""
+
+import numpy as np
+import pybullet as pb
+
+from aci_cli.robot.kairos import TOOL_FRAME, default_configuration, load_pinocchio
+from aci_cli.sim.robot import SimRobot
+from aci_cli.sim.world import World
+
+TOL = 1e-6  # PyBullet keeps its URDF link frames in single precision (measured: 1.2e-7)
+
+
+def pybullet_tool_state(robot: SimRobot) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Tool pose and twist from PyBullet's wrist link state and the fixed wrist-to-tool placement."""
+    model = load_pinocchio()
+    placement = model.frames[model.getFrameId(TOOL_FRAME)].placement
+    state = robot.wrist_link_state()
+    R_w = np.array(pb.getMatrixFromQuaternion(state[5])).reshape(3, 3)
+    p = np.array(state[4]) + R_w @ placement.translation
+    omega = np.array(state[7])
+    v = np.array(state[6]) + np.cross(omega, p - np.array(state[0]))  # state[6] is at the link's CoM
+    return p, R_w @ placement.rotation, v, omega
+
+
+def test_tool_state_is_pybullets_link_state():
+    with World(1000.0) as world:
+        robot = SimRobot(world.client, default_configuration())
+        qdot = np.array([0.2, -0.1, 0.3, 0.4, -0.3, 0.5, -0.6, 0.4, 0.7])
+        for k in range(300):
+            robot.command(qdot * np.cos(0.02 * k), 0.002)
+            world.step()
+            world.step()
+            if k % 50 == 49:
+                q, qd = robot.joint_state()
+                assert np.abs(qd).max() > 0.05  # moving, so the twist is tested too
+                for mine, theirs in zip(robot.tool_state(q, qd), pybullet_tool_state(robot), strict=True):
+                    np.testing.assert_allclose(mine, theirs, rtol=0, atol=TOL)
+                # Reading the joint state itself gives the same.
+                np.testing.assert_array_equal(robot.tool_state()[0], robot.tool_state(q, qd)[0])
