@@ -18,6 +18,8 @@ not follow makes the task slow, or never finished.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import pybullet as pb
 
@@ -31,17 +33,18 @@ GRAVITY = np.array([0.0, 0.0, -9.81])
 
 
 def _rotation_log(R: np.ndarray) -> np.ndarray:
-    """Axis-angle vector of a rotation matrix."""
-    cos = np.clip((np.trace(R) - 1.0) / 2.0, -1.0, 1.0)
-    angle = np.arccos(cos)
-    w = np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]])
+    """Axis-angle vector of a rotation matrix (scalar math: this runs at the physics rate)."""
+    (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = R.tolist()
+    cos = min(max((r00 + r11 + r22 - 1.0) / 2.0, -1.0), 1.0)
+    angle = math.acos(cos)
+    w = np.array([r21 - r12, r02 - r20, r10 - r01])
     if angle < 1e-6:
         return w / 2.0
-    return w * angle / (2.0 * np.sin(angle))
+    return w * angle / (2.0 * math.sin(angle))
 
 
 def _saturate(vec: np.ndarray, limit: float) -> np.ndarray:
-    n = float(np.linalg.norm(vec))
+    n = math.sqrt(float(vec @ vec))
     return vec if n <= limit else vec * (limit / n)
 
 
