@@ -122,12 +122,12 @@ def null_space_scale(qdot_1: np.ndarray, d: np.ndarray, lower: np.ndarray, upper
     ``qdot_1`` is assumed inside the box (returns 0 if it is not, so nothing is made worse).
     """
     s = 1.0
-    for i in range(d.shape[0]):
-        di = d[i]
+    # On Python floats: nine numpy scalar operations would cost more than the whole loop.
+    for di, qi, lo, hi in zip(d.tolist(), qdot_1.tolist(), lower.tolist(), upper.tolist(), strict=True):
         if di > 0.0:
-            s = min(s, (upper[i] - qdot_1[i]) / di)
+            s = min(s, (hi - qi) / di)
         elif di < 0.0:
-            s = min(s, (lower[i] - qdot_1[i]) / di)
+            s = min(s, (lo - qi) / di)
     return max(s, 0.0)
 
 
