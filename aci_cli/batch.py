@@ -192,8 +192,9 @@ def run_one(
     progress: Callable[[float], None] | None = None,
     figure: bool = True,
     command: list[str] | None = None,
+    frame: Callable | None = None,
 ) -> RunOutcome:
-    """Simulate one scenario, compute its metrics and write its folder.
+    """Simulate one scenario, compute its metrics and write its folder (``frame``: runner.run's hook).
 
     A simulation failure (``RunResult.failure``) is an outcome, not an exception: the folder gets
     ``failure.json``. An exception from the runner or the metrics is written to ``failure.json``
@@ -206,7 +207,7 @@ def run_one(
             from aci_cli.analysis.metrics import compute_metrics
             from aci_cli.sim import runner
 
-            result = runner.run(scenario, gui=gui, progress=progress)
+            result = runner.run(scenario, gui=gui, progress=progress, frame=frame)
     except BaseException as exc:
         write_crash(run_dir, scenario, exc, command=command)
         raise

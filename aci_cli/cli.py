@@ -226,6 +226,14 @@ def run(
         typer.Option("--out", "-o", help="Run folder (default: results/<scenario>_<controller>_<time>)."),
     ] = None,
     gui: Annotated[bool, typer.Option("--gui", help="Open the PyBullet window.")] = False,
+    video: Annotated[
+        Path | None,
+        typer.Option("--video", metavar="FILE.mp4",
+                     help="Also write a video of the run (rendered headless; needs the `video` extra)."),
+    ] = None,
+    video_fps: Annotated[
+        float, typer.Option("--video-fps", min=1.0, help="Frames per simulated second of the video.")
+    ] = 30.0,
     quiet: QuietOption = False,
 ) -> None:
     """Simulate one co-carry and write its folder.
@@ -236,7 +244,7 @@ def run(
     """
     from aci_cli.batch import ProgressBar, parse_controllers, run_one
 
-    with _guard():
+    with _guard(), _video_recorder(video, video_fps) as recorder:
         overrides = list(set_ or [])
         if controller is not None:
             (controller,) = parse_controllers([controller], source="--controller")
@@ -252,7 +260,7 @@ def run(
                 bar.update(fraction, f"sim {fraction * duration:.1f}/{duration:g} s")
 
         try:
-            outcome = run_one(scenario, run_dir, gui=gui, progress=progress, command=sys.argv)
+            outcome = run_one(scenario, run_dir, gui=gui, progress=progress, command=sys.argv, frame=recorder)
         finally:
             if bar:
                 bar.close()
@@ -268,6 +276,24 @@ def run(
             if key in metrics:
                 typer.echo(f"  {title:<26}{_fmt(metrics[key])}")
         typer.echo(f"results: {outcome.run_dir}")
+        if recorder is not None:
+            typer.echo(f"video: {video} ({recorder.frames} frames at {video_fps:g} fps)")
+
+
+@contextmanager
+def _video_recorder(path: Path | None, fps: float) -> Iterator[Any]:
+    """The run's frame hook writing ``path``, or None without --video; a missing imageio is bad input."""
+    if path is None:
+        yield None
+        return
+    from aci_cli.sim.video import VideoRecorder
+
+    try:
+        recorder = VideoRecorder(path, fps)
+    except ImportError as exc:
+        raise ScenarioError("--video", "", str(exc)) from None
+    with recorder:
+        yield recorder
 
 
 def _batch(

@@ -125,7 +125,9 @@ def compute_metrics(result: RunResult, scenario: Scenario) -> dict[str, Any]:
 
     Keys:
         ``completed``: the run reported ``script_complete`` without a failure, at
-        :math:`t \le` ``sim.duration_s``.
+        :math:`t \le` ``sim.duration_s``, and the load was not dropped.
+        ``load_dropped``: the carried load fell (a ``load_dropped`` event: the manikin off the
+        sheet); the run ends there, a task outcome, not a simulation failure.
         ``completion_time_s``: :math:`t_c` of Sec. VI.D, ``script_complete`` minus the first
         ``segment_start`` (null when not completed).
         ``alignment_m``: :math:`D_{AM}` of Sec. VI.D,
@@ -166,7 +168,10 @@ def compute_metrics(result: RunResult, scenario: Scenario) -> dict[str, Any]:
     complete = _first_event(events, "script_complete")
     t_first = float(ts["t"].iloc[0]) if len(ts) else 0.0
     t_start = float(first_start["t"]) if first_start else t_first
-    completed = bool(result.completed and complete is not None and complete["t"] <= scenario.sim.duration_s)
+    dropped = _first_event(events, "load_dropped") is not None
+    completed = bool(
+        result.completed and not dropped and complete is not None and complete["t"] <= scenario.sim.duration_s
+    )
     t_end = float(complete["t"]) if complete else (float(ts["t"].iloc[-1]) if len(ts) else t_start)
 
     moving = ts["moving"].to_numpy(dtype=float) == 1
@@ -187,6 +192,7 @@ def compute_metrics(result: RunResult, scenario: Scenario) -> dict[str, Any]:
 
     return {
         "completed": completed,
+        "load_dropped": dropped,
         "completion_time_s": _num(t_end - t_start) if completed else None,
         "alignment_m": _alignment(ts, t_start, t_end),
         "mean_force_n": stats["mean_force_n"],

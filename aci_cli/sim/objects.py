@@ -4,6 +4,8 @@
 - ``rope``: a chain of capsules joined by point-to-point constraints (no bending or
   torsion stiffness), hung with its slack as a sag between the grasps: it transmits
   no force while slack, pulls when taut and never pushes.
+- ``sheet`` (``sheet.py``): a cloth between two grip bars carrying a manikin; it needs a
+  deformable world (``needs_deformable_world``).
 
 ``force_on_tool()`` is the force the object exerts on the robot (world frame): what an
 ideal F/T sensor between tool and object reads.
@@ -17,7 +19,7 @@ from dataclasses import dataclass
 import numpy as np
 import pybullet as pb
 
-from ..config import RigidRod, Rope
+from ..config import RigidRod, Rope, Sheet
 
 HAND_RADIUS_M = 0.045
 HAND_RGBA = [0.9, 0.75, 0.6, 1]
@@ -93,6 +95,10 @@ class SimObject(ABC):
     @abstractmethod
     def markers(self) -> tuple[np.ndarray, np.ndarray]:
         """World positions of the robot-side and the partner-side grasp markers."""
+
+    def load_lost(self) -> str | None:
+        """Why the carried load has fallen (off the object, to the ground), or None while it is carried."""
+        return None
 
     def positions(self) -> np.ndarray:
         return np.array(
@@ -312,11 +318,24 @@ class RopeObject(SimObject):
         return self._end(self.bodies[0], -1.0), self._end(self.bodies[-1], 1.0)
 
 
+def needs_deformable_world(cfg: RigidRod | Rope | Sheet) -> bool:
+    """Whether the object has a soft body, so that the world must be a deformable one."""
+    return cfg.kind == "sheet"
+
+
 def build_object(
-    client: int, cfg: RigidRod | Rope, robot_attach, tool_pos, hand_pos, hand_yaw: float, hand_mass: float
+    client: int,
+    cfg: RigidRod | Rope | Sheet,
+    robot_attach,
+    tool_pos,
+    hand_pos,
+    hand_yaw: float,
+    hand_mass: float,
 ) -> SimObject:
     """The object from the tool to the partner's grasp, with the partner's hand (``SimObject.hand``)."""
-    builders = {"rigid_rod": RigidRodObject, "rope": RopeObject}
+    from .sheet import SheetObject  # sheet.py builds on this module's helpers
+
+    builders = {"rigid_rod": RigidRodObject, "rope": RopeObject, "sheet": SheetObject}
     return builders[cfg.kind](
         client,
         cfg,

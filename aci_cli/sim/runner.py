@@ -23,7 +23,7 @@ from ..control.wbc import WholeBodyController
 from ..robot.kairos import N_BASE, default_configuration
 from .human import Partner
 from .motion import MotionSource, RecordedSource, ScriptedSource, yaw_matrix
-from .objects import SimObject, build_object
+from .objects import SimObject, build_object, needs_deformable_world
 from .result import MOCAP_COLUMNS, TIMESERIES_COLUMNS, RunResult
 from .robot import SimRobot
 from .sensors import FTSensor, MoCap
@@ -46,7 +46,7 @@ class Scene:
     def __init__(self, scenario: Scenario, gui: bool = False):
         self.scenario = scenario
         sim = scenario.sim
-        self.world = World(sim.physics_hz, gui=gui)
+        self.world = World(sim.physics_hz, gui=gui, deformable=needs_deformable_world(scenario.object))
         client = self.world.client
         self.robot = SimRobot(client, default_configuration())
         tool_pos, tool_rot, _, _ = self.robot.tool_state()
@@ -140,10 +140,21 @@ def _segment_event(t: float, kind: str, segment: int, motion: MotionSource) -> d
     }
 
 
+FrameHook = Callable[[float, Scene], None]
+
+
 def run(
-    scenario: Scenario, *, gui: bool = False, progress: Callable[[float], None] | None = None
+    scenario: Scenario,
+    *,
+    gui: bool = False,
+    progress: Callable[[float], None] | None = None,
+    frame: FrameHook | None = None,
 ) -> RunResult:
-    """Simulate one co-carry; a SimulationError ends the run with ``RunResult.failure`` set."""
+    """Simulate one co-carry; a SimulationError ends the run with ``RunResult.failure`` set.
+
+    ``frame(t, scene)``, when given, is called at the start of each control step (for a video).
+    A carried load that falls (``SimObject.load_lost``) ends the run with a ``load_dropped`` event.
+    """
     sim = scenario.sim
     dt = 1.0 / sim.control_hz
     rng = np.random.default_rng(sim.seed)
@@ -159,7 +170,7 @@ def run(
         scene.partner.begin(robot_marker, human_marker, load_arm)
         tool_pos, tool_rot, _, _ = scene.robot.tool_state()
         interface = CollaborativeInterface(scenario.controller, dt, tool_pos, tool_rot)
-        return _loop(scene, scenario, wbc, interface, ft, mocap, progress, wall0)
+        return _loop(scene, scenario, wbc, interface, ft, mocap, progress, frame, wall0)
     finally:
         scene.close()
 
@@ -172,6 +183,7 @@ def _loop(
     ft: FTSensor,
     mocap: MoCap,
     progress,
+    frame: FrameHook | None,
     wall0: float,
 ) -> RunResult:
     sim, safety = scenario.sim, scenario.safety
@@ -189,6 +201,8 @@ def _loop(
     k = 0
     for k in range(n_steps):
         t = k * dt
+        if frame is not None:
+            frame(t, scene)
         q, _ = robot.joint_state()
         tool_pos, _, v_ee, _ = robot.tool_state()
         robot_marker, human_marker = obj.markers()
@@ -262,6 +276,10 @@ def _loop(
             except SimulationError as exc:
                 failure = str(exc)
                 events.append({"t": t, "kind": "failure", "message": failure})
+                break
+            lost = obj.load_lost()
+            if lost is not None:
+                events.append({"t": t, "kind": "load_dropped", "message": lost})
                 break
         if progress is not None and k % report_every == 0:
             progress(k / n_steps)

@@ -6,13 +6,21 @@ import pybullet as pb
 
 
 class World:
-    """Owns one PyBullet client. ``step()`` advances physics by ``1 / physics_hz``."""
+    """Owns one PyBullet client. ``step()`` advances physics by ``1 / physics_hz``.
 
-    def __init__(self, physics_hz: float, gui: bool = False, solver_iterations: int = 50):
+    ``deformable``: a deformable world (soft bodies such as cloth). It replaces the solver for
+    every body, rigid ones included, so only a scene with a soft body asks for it.
+    """
+
+    def __init__(
+        self, physics_hz: float, gui: bool = False, solver_iterations: int = 50, deformable: bool = False
+    ):
         self.dt = 1.0 / physics_hz
         self.client = pb.connect(pb.GUI if gui else pb.DIRECT)
         if self.client < 0:
             raise RuntimeError("PyBullet could not open a GUI window (no display?); run without --gui")
+        if deformable:
+            pb.resetSimulation(pb.RESET_USE_DEFORMABLE_WORLD, physicsClientId=self.client)
         pb.setGravity(0.0, 0.0, -9.81, physicsClientId=self.client)
         pb.setTimeStep(self.dt, physicsClientId=self.client)
         pb.setPhysicsEngineParameter(numSolverIterations=solver_iterations, physicsClientId=self.client)

@@ -1,0 +1,59 @@
+# Practical showcase (Section VII of the paper, Fig. 11): a 4 kg manikin carried on a sheet.
+#
+# The robot holds one end of a bed sheet by two corners (a grip bar welded to the tool), the
+# partner the other end by two corners (a grip bar in the hand); a manikin lies on the sheet,
+# free to slide and roll in it, so the load the robot feels shifts as they move. The partner
+# carries back and forth along x, y and z (X-Y-Z order, as in the paper); ACI should follow
+# with alpha near 1 while the partner moves, dropping only at the changes of direction
+# (the sheet is slack across most directions, like the rope).
+#
+# World frame as in the extremities scenarios: robot at the origin facing +x, the sheet from
+# the tool toward +x to the partner's hand, the partner facing -x.
+#
+#   aci run scenarios/showcase_manikin_sheet.yaml --video showcase.mp4
+#   aci bench sim scenarios/showcase_manikin_sheet.yaml
+name: showcase_manikin_sheet
+
+object:
+  kind: sheet
+  length_m: 1.5          # a single flat sheet folded lengthwise to a 1.5 x 0.7 m carrying sling
+  width_m: 0.7           # the two hands' (and the grip bar's) spread across the sheet
+  slack_m: 0.15          # held 1.35 m apart: the sheet sags ~0.3 m into a hammock under the manikin
+  mass_kg: 0.3           # cotton at ~140 g/m^2, folded double: 0.29 kg
+  nodes_along: 13        # 12.5 cm cells along, 14 cm across: the manikin rests on several faces
+  nodes_across: 6
+  grip_m: 0.1            # each hand (or the robot's bar) holds 10 cm of the sheet at a corner
+  grip_mass_kg: 0.2      # the robot's aluminium grip bar
+  spring_stiffness_n_m: 400.0   # per cell edge: 1 cm stretch under the 4 N each edge carries
+  spring_damping: 0.05   # cloth's internal damping (N s/m per spring)
+  bending_stiffness_n_m: 0.5    # cotton barely resists bending
+  friction: 0.6          # vinyl manikin on cotton
+  collision_margin_m: 0.01
+  manikin:
+    mass_kg: 4.0         # the paper's manikin: torso 1.9, head 0.5, arms 2 x 0.25, legs 2 x 0.55 kg
+    length_m: 0.9
+    friction: 0.6
+    joint_friction_nm: 0.05   # a limp body: the joints barely resist
+
+controller:
+  kind: aci
+
+human:
+  motion:
+    kind: scripted
+    start_pause_s: 1.0
+    segments:
+      - {name: x_forward, direction: [1, 0, 0], distance_m: 0.4, speed_mps: 0.15, pause_s: 1.0}
+      - {name: x_back, direction: [-1, 0, 0], distance_m: 0.4, speed_mps: 0.15, pause_s: 1.0}
+      - {name: y_left, direction: [0, 1, 0], distance_m: 0.4, speed_mps: 0.15, pause_s: 1.0}
+      - {name: y_right, direction: [0, -1, 0], distance_m: 0.4, speed_mps: 0.15, pause_s: 1.0}
+      - {name: z_up, direction: [0, 0, 1], distance_m: 0.2, speed_mps: 0.1, pause_s: 1.0}
+      - {name: z_down, direction: [0, 0, -1], distance_m: 0.2, speed_mps: 0.1, pause_s: 1.0}
+      # TORSO TURN goes here (the rotation unit, Alg. 1): the partner turns the torso to the
+      # intended angle with the hand on the sheet, stops, and the robot plans its rotation.
+      # SECOND PASS goes here: x_forward, x_back, y_left, y_right, z_up, z_down again.
+
+sim:
+  duration_s: 45.0
+  physics_hz: 500.0      # the cloth's implicit solver is stable at 2 ms; one physics step per control step
+  settle_s: 3.0          # the manikin drops onto the sheet and stops swinging before the F/T tare
