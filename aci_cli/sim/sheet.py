@@ -111,8 +111,9 @@ class SheetObject(SimObject):
         hand_bar = _bar(client, hand_pos, hand_yaw, cfg.width_m, hand_mass, HAND_RGBA)
         self.hand = Hand(client, hand_bar)
         mesh = self.nodes()
-        for bar, row in ((self.robot_bar, nodes[0]), (hand_bar, nodes[-1])):
-            for node in self._grip_nodes(mesh, row, lateral):
+        self.grips = (self._grip_nodes(mesh, nodes[0], lateral), self._grip_nodes(mesh, nodes[-1], lateral))
+        for bar, held in zip((self.robot_bar, hand_bar), self.grips, strict=True):
+            for node in held:
                 pb.createSoftBodyAnchor(self.cloth, node, bar, -1, physicsClientId=client)
         robot_body, link, com_pos, com_orn = robot_attach
         bar_pos, bar_orn = pb.getBasePositionAndOrientation(self.robot_bar, physicsClientId=client)
