@@ -20,15 +20,15 @@ object:
   width_m: 0.7           # the two hands' (and the grip bar's) spread across the sheet
   slack_m: 0.15          # held 1.35 m apart: the sheet sags ~0.3 m into a hammock under the manikin
   mass_kg: 0.3           # cotton at ~140 g/m^2, folded double: 0.29 kg
-  nodes_along: 13        # 12.5 cm cells along, 14 cm across: the manikin rests on several faces
-  nodes_across: 6
+  nodes_along: 9         # 19 cm x 17.5 cm cells: the manikin's torso spans four faces; the
+  nodes_across: 5        #   cloth-manikin contact cost grows with the nodes (13 x 6 runs at half the speed)
   grip_m: 0.1            # each hand (or the robot's bar) holds 10 cm of the sheet at a corner
   grip_mass_kg: 0.2      # the robot's aluminium grip bar
-  spring_stiffness_n_m: 400.0   # per cell edge: 1 cm stretch under the 4 N each edge carries
-  spring_damping: 0.05   # cloth's internal damping (N s/m per spring)
+  spring_stiffness_n_m: 400.0   # per cell edge: the ~4 N each lengthwise edge carries stretches it 1 cm (5 %)
+  spring_damping: 0.02   # cloth's internal damping (N s/m per spring)
   bending_stiffness_n_m: 0.5    # cotton barely resists bending
   friction: 0.6          # vinyl manikin on cotton
-  collision_margin_m: 0.01
+  collision_margin_m: 0.005   # the cloth's contact skin: 5 mm, about a folded sheet's thickness
   manikin:
     mass_kg: 4.0         # the paper's manikin: torso 1.9, head 0.5, arms 2 x 0.25, legs 2 x 0.55 kg
     length_m: 0.9

@@ -70,6 +70,8 @@ def _bar(client: int, centre: np.ndarray, yaw: float, width: float, mass: float,
 
 
 class SheetObject(SimObject):
+    """The cloth, its two grip bars (``robot_bar`` welded to the tool, ``hand``) and the manikin."""
+
     def __init__(
         self,
         client: int,
