@@ -134,11 +134,12 @@ class VideoRecorder:
     def __call__(self, t: float, scene: Scene) -> None:
         if t + 1e-9 < self.frames / self.fps:
             return
-        intention = scene.partner.intention
+        partner = scene.partner
+        torso = partner.intention.torso_pos + partner.motion_offset  # where the settled hand puts it
         if self._figure is None:
             checker_ground(scene.world.client, scene.world.ground)
-            self._figure = PartnerFigure(scene.world.client, float(intention.torso_pos[2]))
-        self._figure.place(intention.torso_pos, intention.torso_yaw)
+            self._figure = PartnerFigure(scene.world.client, float(torso[2]))
+        self._figure.place(torso, partner.intention.torso_yaw)
         self._writer.append_data(self._render(t, scene))
         self.frames += 1
 
