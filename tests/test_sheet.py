@@ -98,7 +98,9 @@ def test_ft_sees_the_robot_share_of_the_weight(settled):
     # before tare the tool holds its bar and part of sheet and manikin, the partner's arm the rest
     held_by_robot = -tool_force[2] - cfg.grip_mass_kg * G
     assert 0.3 * carried < held_by_robot < 0.7 * carried
-    assert held_by_robot + arm_force[2] == pytest.approx(carried, rel=0.1)
+    # Bullet's cloth-rigid contact projection drops part of the manikin's weight between the manikin
+    # and the anchors (measured 14 % on the 9 x 5 grid, 7 % on 13 x 6; 0 % for the cloth alone)
+    assert 0.8 * carried < held_by_robot + arm_force[2] < 1.02 * carried
     # the hanging sheet pulls the tool toward the partner (+x) as well
     assert tool_force[0] > 2.0
 

@@ -11,6 +11,11 @@ robot's bar, pulled by the cloth, exerts on the tool through its weld (as the ro
 
 The manikin (``manikin.py``) lies on its back along the sheet, its torso over the lowest
 point, free to slide and roll on the cloth (contact and friction only).
+
+Measured limitation: the cloth's own weight reaches the two bars exactly, but Bullet's
+cloth-rigid contact projection loses part of the manikin's (14 % on a 9 x 5 grid, 7 % on
+13 x 6): the grips together hold 86 % of the load. The contact with the manikin is also what
+the cloth costs (the cloth alone steps 2.5 times faster), which is why the grid is coarse.
 """
 
 from __future__ import annotations
