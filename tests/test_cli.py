@@ -211,7 +211,7 @@ def fake_runner(monkeypatch):
 
     box = {"result": fake_result(), "raise": None}
 
-    def run(scenario, *, gui=False, progress=None):
+    def run(scenario, *, gui=False, progress=None, frame=None):
         if box["raise"]:
             raise box["raise"]
         if progress:

@@ -204,3 +204,11 @@ def test_empty_run_gives_nulls(tmp_path):
 def test_missing_column_is_named(tmp_path):
     with pytest.raises(ValueError, match="human_force_n"):
         compute_metrics(run(ts=timeseries().drop(columns=["human_force_n"])), scenario(tmp_path))
+
+
+def test_a_dropped_load_is_reported_and_not_completed(tmp_path):
+    ev = [*events(), {"t": 6.5, "kind": "load_dropped", "message": "the manikin fell off the sheet"}]
+    m = compute_metrics(run(ev=ev), scenario(tmp_path))
+    assert m["load_dropped"] is True
+    assert m["completed"] is False and m["completion_time_s"] is None
+    assert compute_metrics(run(), scenario(tmp_path))["load_dropped"] is False

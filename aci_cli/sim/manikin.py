@@ -57,14 +57,13 @@ def _inertial(mass: float, box: tuple[float, float, float], x: float = 0.0) -> s
     )
 
 
-def _limb(name: str, mass: float, length: float, radius: float, sign: float) -> str:
-    """A capsule along x from the joint (sign +1: toward +x, -1: toward -x)."""
-    rpy = "0 1.5708 0"
-    origin = f'<origin xyz="{sign * length / 2:.6f} 0 0" rpy="{rpy}"/>'
+def _limb(name: str, mass: float, length: float, radius: float) -> str:
+    """A capsule hanging from its joint toward -x (toward the feet: arms at the sides, legs)."""
+    origin = f'<origin xyz="{-length / 2:.6f} 0 0" rpy="0 1.5708 0"/>'
     capsule = f'<geometry><capsule radius="{radius:.6f}" length="{length - 2 * radius:.6f}"/></geometry>'
     return (
         f'<link name="{name}">'
-        f"{_inertial(mass, (length, 2 * radius, 2 * radius), sign * length / 2)}"
+        f"{_inertial(mass, (length, 2 * radius, 2 * radius), -length / 2)}"
         f'<visual>{origin}{capsule}<material name="skin"><color rgba="{RGBA}"/></material></visual>'
         f"<collision>{origin}{capsule}</collision></link>"
     )
@@ -100,7 +99,7 @@ def manikin_urdf(cfg: Manikin) -> str:
     shoulder_y = ty / 2 + d.arm_r
     for side, sy in (("left", 1.0), ("right", -1.0)):
         arm, leg = f"{side}_arm", f"{side}_leg"
-        parts.append(_limb(arm, m["arm"], d.arm_len, d.arm_r, -1.0))
+        parts.append(_limb(arm, m["arm"], d.arm_len, d.arm_r))
         # The arm points to -x; about +z a positive angle swings the left arm into the torso.
         lower, upper = (-1.2, 0.0) if sy > 0 else (0.0, 1.2)
         parts.append(
@@ -113,13 +112,18 @@ def manikin_urdf(cfg: Manikin) -> str:
                 upper,
             )
         )
-        parts.append(_limb(leg, m["leg"], d.leg_len, d.leg_r, -1.0))
+        parts.append(_limb(leg, m["leg"], d.leg_len, d.leg_r))
         # About +y a positive angle lifts the leg toward the chest side (flexion).
         parts.append(
             _joint(f"{side}_hip", leg, np.array([-tx / 2, sy * (ty / 2 - d.leg_r), 0]), "0 1 0", -0.3, 1.5)
         )
     parts.append("</robot>")
     return "\n".join(parts)
+
+
+def back_to_centre_m(cfg: Manikin) -> float:
+    """Height of the torso's centre above its back: how high the manikin's base sits when lying."""
+    return _Dims.of(cfg.length_m).torso[2] / 2
 
 
 def load_manikin(client: int, cfg: Manikin, position: np.ndarray, yaw: float) -> int:

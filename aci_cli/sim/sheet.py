@@ -27,7 +27,7 @@ import numpy as np
 import pybullet as pb
 
 from ..config import Sheet
-from .manikin import load_manikin
+from .manikin import back_to_centre_m, load_manikin
 from .objects import HAND_RGBA, Hand, SimObject, _relative_frame, sag_curve
 
 BAR_SECTION_M = 0.03
@@ -140,12 +140,11 @@ class SheetObject(SimObject):
         )
         pb.changeConstraint(self.tool_constraint, maxForce=1e5, physicsClientId=client)
         lowest = nodes[int(np.argmin(nodes[:, 0, 2]))].mean(axis=0)  # the middle of the lowest row
-        half_thickness = 0.07 * cfg.manikin.length_m
         chord = hand_pos - tool_pos
         self.manikin = load_manikin(
             client,
             cfg.manikin,
-            lowest + np.array([0.0, 0.0, half_thickness + MANIKIN_CLEARANCE_M]),
+            lowest + np.array([0.0, 0.0, back_to_centre_m(cfg.manikin) + MANIKIN_CLEARANCE_M]),
             float(np.arctan2(chord[1], chord[0])),
         )
         self.bodies = [self.robot_bar, hand_bar, self.manikin]
