@@ -222,3 +222,11 @@ def test_no_rotation_gives_zero_detections_and_null_errors(tmp_path):
     m = compute_metrics(run(), scenario(tmp_path))
     assert m["rotation_detections"] == 0
     assert m["rotation_final_error_m"] is None and m["rotation_final_error_rad"] is None
+
+
+def test_a_dropped_load_is_reported_and_not_completed(tmp_path):
+    ev = [*events(), {"t": 6.5, "kind": "load_dropped", "message": "the manikin fell off the sheet"}]
+    m = compute_metrics(run(ev=ev), scenario(tmp_path))
+    assert m["load_dropped"] is True
+    assert m["completed"] is False and m["completion_time_s"] is None
+    assert compute_metrics(run(), scenario(tmp_path))["load_dropped"] is False

@@ -7,6 +7,8 @@
   bodies (maximal coordinates): Bullet solves their point-to-point constraints more
   cheaply than those between one-body multibodies.
 - ``bag``: ``bag.BagObject``, taut when pulled, soft when pushed or bent, in a soft hand.
+- ``sheet`` (``sheet.py``): a cloth between two grip bars carrying a manikin; it needs a
+  deformable world (``needs_deformable_world``).
 
 ``force_on_tool()`` is the force the object exerts on the robot (world frame): what an
 ideal F/T sensor between tool and object reads.
@@ -20,7 +22,7 @@ from dataclasses import dataclass
 import numpy as np
 import pybullet as pb
 
-from ..config import Bag, RigidRod, Rope
+from ..config import Bag, RigidRod, Rope, Sheet
 
 HAND_RADIUS_M = 0.045
 HAND_RGBA = [0.9, 0.75, 0.6, 1]
@@ -104,6 +106,10 @@ class SimObject(ABC):
     @abstractmethod
     def markers(self) -> tuple[np.ndarray, np.ndarray]:
         """World positions of the robot-side and the partner-side grasp markers."""
+
+    def load_lost(self) -> str | None:
+        """Why the carried load has fallen (off the object, to the ground), or None while it is carried."""
+        return None
 
     def positions(self) -> np.ndarray:
         return np.array(
@@ -330,9 +336,14 @@ class RopeObject(SimObject):
         return self._end(self.bodies[0], -1.0), self._end(self.bodies[-1], 1.0)
 
 
+def needs_deformable_world(cfg: RigidRod | Rope | Bag | Sheet) -> bool:
+    """Whether the object has a soft body, so that the world must be a deformable one."""
+    return cfg.kind == "sheet"
+
+
 def build_object(
     client: int,
-    cfg: RigidRod | Rope | Bag,
+    cfg: RigidRod | Rope | Bag | Sheet,
     robot_attach,
     tool_pos,
     hand_pos,
@@ -340,9 +351,10 @@ def build_object(
     hand_mass: float,
 ) -> SimObject:
     """The object from the tool to the partner's grasp, with the partner's hand (``SimObject.hand``)."""
-    from .bag import BagObject  # bag.py builds on this module's SimObject and Hand
+    from .bag import BagObject  # bag.py and sheet.py build on this module's SimObject and helpers
+    from .sheet import SheetObject
 
-    builders = {"rigid_rod": RigidRodObject, "rope": RopeObject, "bag": BagObject}
+    builders = {"rigid_rod": RigidRodObject, "rope": RopeObject, "bag": BagObject, "sheet": SheetObject}
     return builders[cfg.kind](
         client,
         cfg,
