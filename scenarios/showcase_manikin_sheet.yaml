@@ -3,9 +3,10 @@
 # The robot holds one end of a bed sheet by two corners (a grip bar welded to the tool), the
 # partner the other end by two corners (a grip bar in the hand); a manikin lies on the sheet,
 # free to slide and roll in it, so the load the robot feels shifts as they move. The partner
-# carries back and forth along x, y and z (X-Y-Z order, as in the paper); ACI should follow
-# with alpha near 1 while the partner moves, dropping only at the changes of direction
-# (the sheet is slack across most directions, like the rope).
+# carries back and forth along x, y and z (X-Y-Z order, as in the paper), turns the torso by
+# 60 deg, and carries along the three axes again; ACI should follow with alpha near 1 while the
+# partner moves, dropping only at the changes of direction (the sheet is slack across most
+# directions, like the rope), and detect the turn exactly once.
 #
 # World frame as in the extremities scenarios: robot at the origin facing +x, the sheet from
 # the tool toward +x to the partner's hand, the partner facing -x.
@@ -49,11 +50,18 @@ human:
       - {name: y_right, direction: [0, -1, 0], distance_m: 0.4, speed_mps: 0.15, pause_s: 1.0}
       - {name: z_up, direction: [0, 0, 1], distance_m: 0.2, speed_mps: 0.1, pause_s: 1.0}
       - {name: z_down, direction: [0, 0, -1], distance_m: 0.2, speed_mps: 0.1, pause_s: 1.0}
-      # TORSO TURN goes here (the rotation unit, Alg. 1): the partner turns the torso to the
-      # intended angle with the hand on the sheet, stops, and the robot plans its rotation.
-      # SECOND PASS goes here: x_forward, x_back, y_left, y_right, z_up, z_down again.
+      # The torso turn (Alg. 1): the partner turns to the intended angle with the hand on the sheet
+      # and stops; the robot plans its way round to T_r,des (Eq. 6). The paper gives no angle.
+      - {name: turn, kind: turn, angle_rad: 1.0472, yaw_rate_rad_s: 0.3, pause_s: 1.0}
+      # The second pass, along the same three axes seen from the partner: turned by the 60 deg.
+      - {name: x_forward_2, direction: [0.5, 0.866, 0], distance_m: 0.4, speed_mps: 0.15, pause_s: 1.0}
+      - {name: x_back_2, direction: [-0.5, -0.866, 0], distance_m: 0.4, speed_mps: 0.15, pause_s: 1.0}
+      - {name: y_left_2, direction: [-0.866, 0.5, 0], distance_m: 0.4, speed_mps: 0.15, pause_s: 1.0}
+      - {name: y_right_2, direction: [0.866, -0.5, 0], distance_m: 0.4, speed_mps: 0.15, pause_s: 1.0}
+      - {name: z_up_2, direction: [0, 0, 1], distance_m: 0.2, speed_mps: 0.1, pause_s: 1.0}
+      - {name: z_down_2, direction: [0, 0, -1], distance_m: 0.2, speed_mps: 0.1, pause_s: 1.0}
 
 sim:
-  duration_s: 45.0
+  duration_s: 75.0
   physics_hz: 500.0      # the cloth's implicit solver is stable at 2 ms; one physics step per control step
   settle_s: 3.0          # the manikin drops onto the sheet and stops swinging before the F/T tare

@@ -29,6 +29,22 @@ def test_ft_tare_removes_offset():
     np.testing.assert_allclose(out, pull, atol=1e-9)
 
 
+def test_ft_tare_is_held_in_the_sensor_frame():
+    """A hanging load's pull turns with the tool: tared at grasp, it stays tared after a yaw."""
+    ft = _ft(cutoff_hz=50.0)
+    c, s = np.cos(1.0), np.sin(1.0)
+    yaw = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+    R0 = np.eye(3)
+    load = np.array([30.0, 0.0, -20.0])  # the sheet's tension along the tool's x and its weight share
+    ft.tare(load, R0)
+    for _ in range(2000):
+        out = ft.read(yaw @ load, yaw @ R0)
+    np.testing.assert_allclose(out, 0.0, atol=1e-9)
+    for _ in range(2000):  # a world-frame tare would read the turned tension as a push
+        out = ft.read(yaw @ load, R0)
+    assert np.linalg.norm(out) > 25.0
+
+
 def test_ft_without_tare_reads_raw():
     ft = _ft(cutoff_hz=50.0)
     raw = np.array([1.0, 2.0, 3.0])

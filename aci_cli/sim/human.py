@@ -79,6 +79,7 @@ class Partner:
         self.waited_s = 0.0  # how long the partner has been waiting without a break
         self.intention: Intention = motion.at(0.0)
         self.f_load = np.zeros(3)
+        self._f_load_now = self.f_load
         self.force = np.zeros(3)
         self._marker_offset0: np.ndarray | None = None
         self._line_yaw0 = 0.0
@@ -105,6 +106,7 @@ class Partner:
     def begin(self, robot_marker: np.ndarray, human_marker: np.ndarray, load: np.ndarray) -> None:
         """End of the grasp: hold from where the hand is, with the load it settled under."""
         self.f_load = np.asarray(load, float)
+        self._f_load_now = self.f_load
         self._marker_offset0 = robot_marker - human_marker
         self._line_yaw0 = _line_yaw(robot_marker, human_marker)
         pos, _, _, _ = self.hand_state()
@@ -164,15 +166,16 @@ class Partner:
         if self.motion.hand_yaw_on_object and self._marker_offset0 is not None:
             hand_yaw += _line_yaw(robot_marker, human_marker) - self._line_yaw0
         self._R_int = yaw_matrix(hand_yaw)
+        # The load is held in the body's frame: a torso turn turns its horizontal part (a sheet's tension).
+        self._f_load_now = yaw_matrix(self.intention.turn) @ self.f_load
         return self.intention
 
     def apply_forces(self) -> None:
         """Physics-rate: the arm impedance force and torque on the hand, plus its own weight carried."""
         arm = self.cfg.arm
         pos, orn, lin, ang = self.hand.state()
-        force = (
-            arm.stiffness_n_m * (self._x_int - pos) + arm.damping_n_s_m * (self._v_int - lin) + self.f_load
-        )
+        impedance = arm.stiffness_n_m * (self._x_int - pos) + arm.damping_n_s_m * (self._v_int - lin)
+        force = impedance + self._f_load_now
         self.force = _saturate(force, arm.max_force_n)
         R = np.array(pb.getMatrixFromQuaternion(orn)).reshape(3, 3)
         torque = arm.rot_stiffness_nm_rad * _rotation_log(self._R_int @ R.T) - arm.rot_damping_nms_rad * ang

@@ -181,12 +181,12 @@ def run(
     try:
         wbc = WholeBodyController(scenario.controller.wbc, dt)
         load_raw, load_arm = _settle(scene, wbc, round(sim.settle_s * sim.control_hz), dt)
+        tool_pos, tool_rot, _, _ = scene.robot.tool_state()
         ft = FTSensor(scenario.sensors.ft, dt, rng)
-        ft.tare(load_raw)
+        ft.tare(load_raw, tool_rot)
         mocap = MoCap(scenario.sensors.mocap, rng)
         robot_marker, human_marker = scene.object.markers()
         scene.partner.begin(robot_marker, human_marker, load_arm)
-        tool_pos, tool_rot, _, _ = scene.robot.tool_state()
         interface = CollaborativeInterface(scenario.controller, dt, tool_pos, tool_rot)
         return _loop(scene, scenario, wbc, interface, ft, mocap, progress, frame, wall0)
     finally:
@@ -225,7 +225,7 @@ def _loop(
         tool_pos, tool_rot, v_ee, _ = robot.tool_state(q, qd)
         robot_marker, human_marker = obj.markers()
         raw = obj.force_on_tool()
-        f = ft.read(raw)
+        f = ft.read(raw, tool_rot)
         hand_pos, hand_yaw, hand_v, _ = partner.hand_state()
         intention = partner.intention
         sample = mocap.observe(t, intention.torso_pos, partner.torso_yaw, hand_pos, hand_yaw, hand_v)

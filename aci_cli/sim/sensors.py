@@ -1,7 +1,9 @@
 """What the controller may see: the wrist F/T force and the MoCap stream, each with its real-world flaws.
 
 - ``FTSensor``: the force the object exerts on the tool, tared at grasp (the object's
-  weight share removed), plus Gaussian noise, through a first-order low-pass filter.
+  weight share removed), plus Gaussian noise, through a first-order low-pass filter. The
+  tare is held in the sensor's frame, as a real sensor's bias is, so a load that turns
+  with the tool (a hanging object's tension when the robot rotates it) stays tared.
 - ``MoCap``: samples torso and hand at ``rate_hz``, adds noise, and delivers each sample
   ``latency_s`` later; between samples the last delivered one holds. v_h is the rate of the
   noisy hand estimate, smoothed at ``velocity_filter_hz``, so the integral of v_h is the
@@ -29,15 +31,19 @@ class FTSensor:
         self.offset = np.zeros(3)
         self.filtered = np.zeros(3)
 
-    def tare(self, raw_mean: np.ndarray) -> None:
-        self.offset = np.asarray(raw_mean, float).copy()
+    def tare(self, raw_mean: np.ndarray, R_sensor: np.ndarray | None = None) -> None:
+        """Zero the reading at ``raw_mean`` (world frame), the sensor at ``R_sensor`` (world from sensor)."""
+        raw_mean = np.asarray(raw_mean, float)
+        self.offset = raw_mean.copy() if R_sensor is None else R_sensor.T @ raw_mean  # sensor frame
         self.filtered = np.zeros(3)
 
-    def read(self, raw: np.ndarray) -> np.ndarray:
+    def read(self, raw: np.ndarray, R_sensor: np.ndarray | None = None) -> np.ndarray:
+        """The filtered, tared force (world frame) for the raw force ``raw`` (world frame)."""
+        offset = self.offset if R_sensor is None else R_sensor @ self.offset
         noisy = (
-            raw - self.offset + self.rng.normal(0.0, self.cfg.noise_n, 3)
+            raw - offset + self.rng.normal(0.0, self.cfg.noise_n, 3)
             if self.cfg.noise_n
-            else raw - self.offset
+            else raw - offset
         )
         self.filtered = self.filtered + self.beta * (noisy - self.filtered)
         return self.filtered
