@@ -53,7 +53,8 @@ sensors:
   mocap:
     rate_hz: 60.0
     latency_s: 0.02
-    position_noise_m: 0.0005    # white noise of each position sample; v_h is the filtered rate of the noisy hand
+    position_noise_m: 0.0002    # white noise of each position sample (an inertial suit integrates its
+                                #   positions: little jitter); v_h is the filtered rate of the noisy hand
     velocity_filter_hz: 8.0     # the suit's velocity estimate is smoothed (Xsens outputs filtered twists)
     yaw_noise_rad: 0.002
     yaw_rate_noise_rad_s: 0.005 # on the torso yaw rate, the suit's gyro-based estimate (then the velocity filter)
