@@ -24,6 +24,7 @@ POSITION_LIMIT_GAIN = 0.95
 ROTATION_TOL = 1e-6
 # Singular values of J below this (relative to the largest) count as zero in J^+ J.
 NULL_SPACE_RCOND = 1e-9
+_EYE3 = np.eye(3)
 
 
 class WBCError(RuntimeError):
@@ -236,7 +237,7 @@ class WholeBodyController:
             raise ValueError(
                 f"q must have shape ({kairos.N_JOINTS},) in order {kairos.JOINTS}, got {q.shape}"
             )
-        if not np.all(np.isfinite(q)):
+        if not np.isfinite(q).all():
             raise ValueError(f"q contains NaN or inf: {q}")
         return q
 
@@ -250,10 +251,16 @@ class WholeBodyController:
         for name, value, shape in (("x_d_pos", pos, (3,)), ("x_d_rot", rot, (3, 3)), ("xdot_d", twist, (6,))):
             if value.shape != shape:
                 raise ValueError(f"{name} must have shape {shape}, got {value.shape}")
-            if not np.all(np.isfinite(value)):
+            if not np.isfinite(value).all():
                 raise ValueError(f"{name} contains NaN or inf: {value}")
-        if np.abs(rot @ rot.T - np.eye(3)).max() > ROTATION_TOL or np.linalg.det(rot) < 0.0:
-            raise ValueError(f"x_d_rot must be a rotation matrix (R R^T = I, det R = +1), got {rot.tolist()}")
+        r = rot.tolist()  # det R by cofactors on floats: np.linalg.det costs ten times more
+        det = (
+            r[0][0] * (r[1][1] * r[2][2] - r[1][2] * r[2][1])
+            - r[0][1] * (r[1][0] * r[2][2] - r[1][2] * r[2][0])
+            + r[0][2] * (r[1][0] * r[2][1] - r[1][1] * r[2][0])
+        )
+        if np.abs(rot @ rot.T - _EYE3).max() > ROTATION_TOL or det < 0.0:
+            raise ValueError(f"x_d_rot must be a rotation matrix (R R^T = I, det R = +1), got {r}")
         return pos, rot, twist
 
     def tool_pose(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -265,7 +272,9 @@ class WholeBodyController:
 
     def jacobian(self, q: np.ndarray) -> np.ndarray:
         """World-aligned 6x9 tool Jacobian [linear; angular] at ``q`` (pinocchio, LOCAL_WORLD_ALIGNED)."""
-        q = self._check_q(q)
+        return self._jacobian(self._check_q(q))
+
+    def _jacobian(self, q: np.ndarray) -> np.ndarray:
         pin.computeJointJacobians(self._pin_model, self._pin_data, q)
         return pin.getFrameJacobian(
             self._pin_model, self._pin_data, self._tool_id, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
@@ -297,7 +306,7 @@ class WholeBodyController:
         self._tracking.set_reference(*self._check_reference(x_d_pos, x_d_rot, xdot_d))
         g = self.gains
         # pinocchio: the arm's manipulability -> k.
-        J = self.jacobian(q)
+        J = self._jacobian(q)
         w = manipulability(J[:, kairos.N_BASE :])
         k = damping_factor(w, g.damping_min, g.damping_max, g.manipulability_threshold)
         self.manipulability, self.damping_factor = w, k
