@@ -271,6 +271,8 @@ class HumanConfig(Strict):
     patience_s: PositiveFloat
     align_tolerance_m: PositiveFloat | None
     align_pull_gain: NonNegativeFloat
+    reaction_time_s: NonNegativeFloat
+    motion_noise_m: NonNegativeFloat
     torso_to_hand_m: Vec3
     motion: MotionConfig
 
@@ -324,6 +326,33 @@ class SimConfig(Strict):
         return round(self.physics_hz / self.control_hz)
 
 
+# --- the user study ------------------------------------------------------------------------------
+
+
+class StudyConfig(Strict):
+    """The ``study:`` section of a study file (a scenario YAML run by ``aci study``).
+
+    ``subjects`` virtual subjects (alternately female and male) drawn from the population
+    ``height_cm`` / ``mass_kg`` (mean, standard deviation), each running every controller
+    ``repetitions`` times in a random order; ``plane_segment`` names the vertical sub-movement
+    whose distance puts the rest of the path at the subject's elbow height.
+    """
+
+    seed: Integer
+    subjects: Annotated[int, StrictInput(), Field(ge=1)]
+    repetitions: Annotated[int, StrictInput(), Field(ge=1)]
+    controllers: tuple[Literal["aci", "admittance", "teleop"], Literal["aci", "admittance", "teleop"]]
+    height_cm: tuple[PositiveFloat, NonNegativeFloat]
+    mass_kg: tuple[PositiveFloat, NonNegativeFloat]
+    plane_segment: str | None
+
+    @model_validator(mode="after")
+    def _two_controllers(self) -> StudyConfig:
+        if self.controllers[0] == self.controllers[1]:
+            raise ValueError(f"the two controllers must differ, got {list(self.controllers)}")
+        return self
+
+
 class Scenario(Strict):
     name: str
     object: ObjectConfig
@@ -368,6 +397,9 @@ _UniqueKeyLoader.add_constructor(
 # Top-level block that ``aci run`` writes into a run's scenario.yaml (seed, versions, command
 # line). It describes the run, not the scenario, so loading a run's scenario.yaml ignores it.
 META_KEY = "meta"
+# Top-level block of a study file: ``load`` checks it and sets it aside (``aci run`` on a study
+# file runs one trial with the file's own partner); ``load_study`` returns it.
+STUDY_KEY = "study"
 
 
 def _read_yaml(path: Path) -> dict[str, Any]:
@@ -440,17 +472,22 @@ def _error_path(loc: tuple[Any, ...]) -> str:
 
 
 def validate(data: dict[str, Any], source: str | Path) -> Scenario:
+    return _validate(Scenario, data, source)
+
+
+def _validate(model: type[Strict], data: Any, source: str | Path, prefix: str = "") -> Any:
+    """``model`` from ``data``; a ScenarioError names the first bad key (under ``prefix``)."""
     try:
-        return Scenario.model_validate(data)
+        return model.model_validate(data)
     except ValidationError as exc:
         first = exc.errors()[0]
-        key = _error_path(first["loc"])
+        key = ".".join(filter(None, (prefix, _error_path(first["loc"]))))
         reason = first["msg"]
         if first["type"] == "extra_forbidden":
             reason = "unknown key"
         elif first["type"] == "missing" and first["loc"] and isinstance(first["loc"][-1], int):
             # a tuple given too few values: pydantic reports the first missing position
-            key = _error_path(first["loc"][:-1])
+            key = ".".join(filter(None, (prefix, _error_path(first["loc"][:-1]))))
             reason = f"too few values (item {first['loc'][-1]} is missing)"
         elif first["type"] == "missing":
             reason = "required key is missing"
@@ -491,7 +528,11 @@ def resolve_dict(path: str | Path, overrides: list[str] | tuple[str, ...] = ()) 
 def load(path: str | Path, overrides: list[str] | tuple[str, ...] = ()) -> Scenario:
     """Load and validate a scenario file with ``--set`` style overrides."""
     try:
-        scenario = validate(resolve_dict(path, overrides), path)
+        data = resolve_dict(path, overrides)
+        study = data.pop(STUDY_KEY, None)
+        if study is not None:
+            _validate(StudyConfig, study, path, STUDY_KEY)
+        scenario = validate(data, path)
     except ScenarioError as exc:
         # Say so when the offending value came from the command line rather than the file.
         for assignment in reversed(overrides):
@@ -503,6 +544,23 @@ def load(path: str | Path, overrides: list[str] | tuple[str, ...] = ()) -> Scena
         missing = scenario.human.motion.file
         raise ScenarioError(path, "human.motion.file", f"recorded motion file {missing} not found")
     return scenario
+
+
+def load_study(
+    path: str | Path, overrides: list[str] | tuple[str, ...] = ()
+) -> tuple[StudyConfig, dict[str, Any]]:
+    """A study file's ``study:`` section and its scenario as a merged dict (without ``study``).
+
+    The scenario is checked by :func:`load`; each trial is that dict with its subject's keys.
+    A file without its own ``study:`` section is a scenario, not a study: ScenarioError.
+    """
+    if STUDY_KEY not in _read_yaml(Path(path)):
+        raise ScenarioError(path, STUDY_KEY, "required key is missing: a study file is a scenario "
+                            "with a study: section (seed, subjects, repetitions, controllers)")
+    load(path, overrides)
+    data = resolve_dict(path, overrides)
+    study = data.pop(STUDY_KEY)
+    return _validate(StudyConfig, study, path, STUDY_KEY), data
 
 
 def dump(scenario: Scenario) -> dict[str, Any]:

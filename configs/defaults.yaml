@@ -34,6 +34,8 @@ human:
   patience_s: 10.0                # after waiting this long without a break the partner gives up: the run ends
   align_tolerance_m: null         # set: between sub-movements, wait until the robot's end is this close to the path
   align_pull_gain: 1.0            # ... meanwhile pulling the hand past the path by this times the robot's error
+  reaction_time_s: 0.0            # the partner sees the lags this late (0: an ideal partner; study subjects ~0.2 s)
+  motion_noise_m: 0.0             # std of the hand's wander about its intended path (0: none; subjects a few mm)
   torso_to_hand_m: [0.45, -0.20, -0.35]   # hand in the torso frame (x forward, y left, z up)
 sensors:
   ft:
@@ -55,3 +57,11 @@ sim:
   physics_hz: 1000.0
   control_hz: 500.0
   settle_s: 0.5
+study:                   # read only by `aci study` on a file with its own study: section (Sec. VI)
+  seed: 0
+  subjects: 12           # alternately female and male: six and six
+  repetitions: 5         # per controller, in a random order per subject
+  controllers: [aci, admittance]   # the paired comparison: the first against the second
+  height_cm: [172.4, 10.1]         # the paper's participants, mean and standard deviation
+  mass_kg: [64.9, 16.2]
+  plane_segment: null    # the vertical sub-movement whose distance brings the path to elbow height

@@ -214,3 +214,58 @@ def test_partner_gives_up_after_waiting_patience_s_without_a_break(world):
     first_give_up = next(i for i, row in enumerate(log) if row["gave_up"])
     assert (first_give_up - first_stall) * DT == pytest.approx(cfg.patience_s, abs=2 * DT)
     assert all(row["stalled"] for row in log[first_stall:first_give_up])
+
+
+def _stall_time(world: World, **human) -> tuple[float, np.ndarray]:
+    """When the partner stalls on a robot end that never moves, and where its hand was then."""
+    cfg = _human().model_copy(update=human)
+    hand0 = np.array([1.0, 0.0, 1.0])
+    source = _source(cfg, hand0)
+    hand = _free_hand(world, cfg, source.at(0.0).hand_pos)
+    partner = Partner(cfg, source, hand)
+    robot_marker = np.array([0.0, 0.0, 1.0])
+
+    def markers():
+        return robot_marker, hand.state()[0]
+
+    _settle(world, partner, markers)
+    log = _run(world, partner, markers, 3.0)
+    row = next(row for row in log if row["stalled"])
+    return row["t"], row["hand"]
+
+
+def test_reaction_time_delays_the_stall():
+    with World(PHYSICS_HZ) as w:
+        t_now, _ = _stall_time(w)
+    with World(PHYSICS_HZ) as w:
+        t_late, _ = _stall_time(w, reaction_time_s=0.3)
+    assert t_late - t_now == pytest.approx(0.3, abs=0.01)
+
+
+def _wander(world: World, seed: int, noise_m: float) -> np.ndarray:
+    cfg = _human().model_copy(update={"motion_noise_m": noise_m})
+    hand0 = np.array([1.0, 0.0, 1.0])
+    source = _source(cfg, hand0)
+    hand = _free_hand(world, cfg, source.at(0.0).hand_pos)
+    partner = Partner(cfg, source, hand, np.random.default_rng(seed))
+
+    def markers():
+        pos = hand.state()[0]
+        return pos, pos
+
+    _settle(world, partner, markers)
+    log = _run(world, partner, markers, 4.0)
+    return np.array([row["x_int"] - source.at(row["tau"]).hand_pos - partner.motion_offset for row in log])
+
+
+def test_motion_noise_wanders_about_the_script_by_its_std():
+    with World(PHYSICS_HZ) as w:
+        a = _wander(w, 1, 0.004)
+    with World(PHYSICS_HZ) as w:
+        b = _wander(w, 1, 0.004)
+    with World(PHYSICS_HZ) as w:
+        c = _wander(w, 2, 0.004)
+    np.testing.assert_array_equal(a, b)  # the partner's stream alone decides the wander
+    assert not np.allclose(a, c)
+    # 4 s is 8 time constants: the sample std is near, not at, the stationary std
+    assert 0.002 < float(np.sqrt(np.mean(a**2))) < 0.007

@@ -21,9 +21,16 @@ the partner starts the next one only once the robot's marker is within that dist
 it belongs with the partner's end on the path (``path_error``), and meanwhile deforms the
 object to pull the robot into line: the hand's intended position moves past the path by
 ``align_pull_gain`` times that error.
+
+The partner sees the hand lag and the object misalignment ``reaction_time_s`` late, and the
+intended hand position wanders about the script by an Ornstein-Uhlenbeck process of standard
+deviation ``motion_noise_m`` (time constant ``WANDER_TIME_CONSTANT_S``): a person neither reacts
+at once nor repeats a path exactly.
 """
 
 from __future__ import annotations
+
+from collections import deque
 
 import numpy as np
 import pybullet as pb
@@ -34,6 +41,7 @@ from .objects import Hand
 
 RATE_TIME_CONSTANT_S = 0.15  # how quickly a person stops or starts when the robot lags or catches up
 RESUME_FRACTION = 0.6
+WANDER_TIME_CONSTANT_S = 0.5  # slow drift of the hand about the path, not tremor
 GRAVITY = np.array([0.0, 0.0, -9.81])
 
 
@@ -53,9 +61,14 @@ def _saturate(vec: np.ndarray, limit: float) -> np.ndarray:
 
 
 class Partner:
-    def __init__(self, cfg: HumanConfig, motion: MotionSource, hand: Hand):
-        """``hand`` was built with the object, at ``motion.at(0).hand_pos``."""
+    def __init__(
+        self, cfg: HumanConfig, motion: MotionSource, hand: Hand, rng: np.random.Generator | None = None
+    ):
+        """``hand`` was built with the object, at ``motion.at(0).hand_pos``; ``rng`` drives the wander."""
         self.cfg, self.motion, self.hand = cfg, motion, hand
+        self.rng = rng if rng is not None else np.random.default_rng(0)
+        self._seen: deque[tuple[float, float]] | None = None  # lags as the partner perceives them
+        self._wander = np.zeros(3)
         self.tau, self.rate, self.stalled = 0.0, 0.0, False
         self.waited_s = 0.0  # how long the partner has been waiting without a break
         self.intention: Intention = motion.at(0.0)
@@ -107,6 +120,10 @@ class Partner:
         pos, _, _, _ = self.hand_state()
         hand_lag = float(np.linalg.norm(self._x_int - pos))
         misaligned = self.object_misalignment(robot_marker, human_marker)
+        if self._seen is None:
+            self._seen = deque(maxlen=round(self.cfg.reaction_time_s / dt) + 1)
+        self._seen.append((hand_lag, misaligned))
+        hand_lag, misaligned = self._seen[0]
         h_tol, o_tol = self.cfg.hand_lag_tolerance_m, self.cfg.object_lag_tolerance_m
         aligning = self.cfg.align_tolerance_m is not None and not self.intention.moving
         if aligning:
@@ -123,7 +140,11 @@ class Partner:
         if not (aligning and self.stalled and self.motion.at(tau).moving):  # do not start the next one
             self.tau = tau
         self.intention = self.motion.at(self.tau)
-        self._x_int = self.intention.hand_pos + self.motion_offset
+        if self.cfg.motion_noise_m > 0.0:
+            a = min(1.0, dt / WANDER_TIME_CONSTANT_S)  # discrete OU step, stationary std motion_noise_m
+            kick = self.rng.standard_normal(3)
+            self._wander += -a * self._wander + self.cfg.motion_noise_m * np.sqrt(2.0 * a) * kick
+        self._x_int = self.intention.hand_pos + self.motion_offset + self._wander
         if aligning and self.stalled:
             self._x_int = self._x_int - self.cfg.align_pull_gain * error
         self._v_int = self.rate * self.intention.hand_vel

@@ -33,6 +33,7 @@ TAIL_S = 1.0  # simulated time kept after the script completes
 STOP_RESUME_FRACTION = 0.8  # a protective stop ends when the force is below this fraction of the limit ...
 STOP_RESUME_HOLD_S = 0.5  # ... for this long
 FAR_AWAY_M = 50.0  # a body this far from the origin has flown off
+PARTNER_STREAM = 1  # seeds the partner's wander with (sim.seed, PARTNER_STREAM)
 COLUMN = {name: i for i, name in enumerate(TIMESERIES_COLUMNS)}
 
 
@@ -67,7 +68,9 @@ class Scene:
             start.hand_yaw,
             scenario.human.hand_mass_kg,
         )
-        self.partner = Partner(scenario.human, self.motion, self.object.hand)
+        # The partner's own random stream: the sensors' draws stay those of sim.seed alone.
+        partner_rng = np.random.default_rng((scenario.sim.seed, PARTNER_STREAM))
+        self.partner = Partner(scenario.human, self.motion, self.object.hand, partner_rng)
 
     def _motion_source(self, torso_pos0, torso_yaw0, hand_pos0) -> MotionSource:
         motion = self.scenario.human.motion
