@@ -10,7 +10,7 @@ import pandas as pd
 import pytest
 import yaml
 
-from aci_cli.analysis.metrics import compute_metrics
+from aci_cli.analysis.metrics import compute_metrics, path_deviation, path_waypoints
 from aci_cli.config import Scenario, load
 from aci_cli.sim.result import TIMESERIES_COLUMNS, RunResult
 
@@ -136,7 +136,7 @@ def test_label_never_reached_gives_nulls(tmp_path):
     ts["interval"] = np.where(SEG0, 1, 0)
     m = compute_metrics(run(ts, segment_intervals=[1, 2]), scenario(tmp_path, intervals=(1, 2)))
     assert m["intervals"][1] == {"name": "2", "start_s": None, "end_s": None, "alpha_mean": None,
-                                 "mean_force_n": None, "human_effort_pct": None}
+                                 "mean_force_n": None, "human_effort_pct": None, "path_deviation_m": None}
 
 
 def test_labels_are_taken_from_the_script_when_the_run_does_not_record_them(tmp_path):
@@ -204,3 +204,34 @@ def test_empty_run_gives_nulls(tmp_path):
 def test_missing_column_is_named(tmp_path):
     with pytest.raises(ValueError, match="human_force_n"):
         compute_metrics(run(ts=timeseries().drop(columns=["human_force_n"])), scenario(tmp_path))
+
+
+def test_path_deviation_known_answer(tmp_path):
+    # The script goes straight up (0.4 m); the marker midpoint moves (0.005 t, 0.2 t, 0) from its
+    # start (both markers move 0.2 m/s along y): it stays level, so its distance to the vertical path is its horizontal offset.
+    m = compute_metrics(run(), scenario(tmp_path))
+    slope = math.hypot(0.005, 0.2)
+    assert m["path_deviation_m"] == pytest.approx(slope * 4.0)  # time mean of slope t over [1, 7]
+    down = m["intervals"][0]
+    assert down["path_deviation_m"] == pytest.approx(slope * np.mean(T[SEG0]))
+
+
+def test_path_deviation_follows_the_polyline(tmp_path):
+    sc = scenario(tmp_path)
+    square = sc.human.motion.model_copy(update={"segments": [
+        sc.human.motion.segments[0].model_copy(update={"direction": d, "distance_m": 0.4})
+        for d in ((1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (-1.0, 0.0, 0.0))]})
+    np.testing.assert_allclose(path_waypoints(square), [[0, 0, 0], [0.4, 0, 0], [0.4, 0.4, 0], [0, 0.4, 0]],
+                               atol=1e-12)
+    sc = sc.model_copy(update={"human": sc.human.model_copy(update={"motion": square})})
+    centres = np.array([[0.0, 0.0, 0.0],  # the start, on the path
+                        [0.2, 0.05, 0.0],  # 5 cm beside the pull
+                        [0.45, 0.2, 0.0],  # 5 cm outside the corner side
+                        [0.2, 0.2, 0.03],  # inside the square: 0.2 m from every side, 3 cm up
+                        [0.5, -0.1, 0.0]])  # beyond the first corner
+    ts = pd.DataFrame({c: 0.0 for c in TIMESERIES_COLUMNS}, index=range(len(centres)))
+    for i, axis in enumerate("xyz"):  # markers 1 m apart along x about each centre
+        ts[f"robot_marker_{axis}"] = centres[:, i] + 7.0 - (0.5 if axis == "x" else 0.0)
+        ts[f"human_marker_{axis}"] = centres[:, i] + 7.0 + (0.5 if axis == "x" else 0.0)
+    d = path_deviation(ts, sc)
+    np.testing.assert_allclose(d, [0.0, 0.05, 0.05, math.hypot(0.2, 0.03), math.hypot(0.1, 0.1)], atol=1e-12)

@@ -44,16 +44,56 @@ def _first_event(events: list[dict], kind: str) -> dict | None:
     return min(found, key=lambda e: e["t"]) if found else None
 
 
+ROBOT_MARKER = ("robot_marker_x", "robot_marker_y", "robot_marker_z")
+HUMAN_MARKER = ("human_marker_x", "human_marker_y", "human_marker_z")
+
+
 def _alignment(ts: pd.DataFrame, t_s: float, t_e: float) -> float | None:
     r"""D_AM (Sec. VI.D): the time mean over [t_s, t_e] of
     :math:`\| r_{crm} - r_{chm} - (r_{srm} - r_{shm}) \|`, the start being the first row."""
     if ts.empty:
         return None
-    robot = ts.loc[:, ["robot_marker_x", "robot_marker_y", "robot_marker_z"]].to_numpy(dtype=float)
-    human = ts.loc[:, ["human_marker_x", "human_marker_y", "human_marker_z"]].to_numpy(dtype=float)
-    offset = robot - human
-    d = np.linalg.norm(offset - offset[0], axis=1)
-    t = ts["t"].to_numpy(dtype=float)
+    offset = ts.loc[:, list(ROBOT_MARKER)].to_numpy(dtype=float) - ts.loc[:, list(HUMAN_MARKER)].to_numpy(
+        dtype=float
+    )
+    return _time_mean(ts["t"].to_numpy(dtype=float), np.linalg.norm(offset - offset[0], axis=1), t_s, t_e)
+
+
+def path_waypoints(motion: ScriptedMotion) -> np.ndarray:
+    """The script's path relative to its start: 0, then the sum of the displacements after each segment."""
+    steps = [np.asarray(seg.direction) * seg.distance_m for seg in motion.segments]
+    return np.vstack([np.zeros(3), np.cumsum(steps, axis=0)])
+
+
+def _distance_to_path(points: np.ndarray, waypoints: np.ndarray) -> np.ndarray:
+    """Euclidean distance of each point to the nearest point of the polyline ``waypoints``."""
+    a, b = waypoints[:-1], waypoints[1:]
+    ab = b - a
+    length_sq = np.maximum(np.einsum("ij,ij->i", ab, ab), 1e-18)
+    # projection parameter of every point on every segment, clipped to the segment
+    u = np.clip(np.einsum("pij,ij->pi", points[:, None, :] - a[None], ab) / length_sq, 0.0, 1.0)
+    nearest = a[None] + u[..., None] * ab[None]
+    return np.min(np.linalg.norm(points[:, None, :] - nearest, axis=2), axis=1)
+
+
+def path_deviation(ts: pd.DataFrame, scenario: Scenario) -> np.ndarray | None:
+    r"""Per row, how far the object is off the intended path [m] (None for a recorded motion).
+
+    The object is the midpoint :math:`c` of its two grasp markers; the intended path is the
+    polyline :math:`c_0 + w_j` through the script's waypoints :math:`w_j` (:func:`path_waypoints`)
+    from the first row's midpoint :math:`c_0`: where the object goes when the robot follows the
+    partner exactly. The value is the distance from :math:`c` to the nearest point of that polyline.
+    """
+    motion = scenario.human.motion
+    if not isinstance(motion, ScriptedMotion) or ts.empty:
+        return None
+    centre = 0.5 * (ts.loc[:, list(ROBOT_MARKER)].to_numpy(dtype=float)
+                    + ts.loc[:, list(HUMAN_MARKER)].to_numpy(dtype=float))
+    return _distance_to_path(centre - centre[0], path_waypoints(motion))
+
+
+def _time_mean(t: np.ndarray, d: np.ndarray, t_s: float, t_e: float) -> float | None:
+    """Time mean of ``d`` over [t_s, t_e], trapezoidal; the plain mean of a single value."""
     inside = (t >= t_s) & (t <= t_e) & np.isfinite(d)
     t, d = t[inside], d[inside]
     if d.size == 0:
@@ -63,13 +103,14 @@ def _alignment(ts: pd.DataFrame, t_s: float, t_e: float) -> float | None:
     return _num(np.trapezoid(d, t) / (t[-1] - t[0]))  # integral / (t_e - t_s), trapezoidal
 
 
-def _row_stats(rows: pd.DataFrame, max_force_n: float) -> dict[str, float | None]:
+def _row_stats(rows: pd.DataFrame, max_force_n: float, deviation: np.ndarray | None) -> dict[str, Any]:
     force = _norm(rows, ("f_x", "f_y", "f_z"))
     effort = _mean(rows["human_force_n"].to_numpy(dtype=float))
     return {
         "alpha_mean": _mean(rows["alpha"].to_numpy(dtype=float)),
         "mean_force_n": _mean(force),
         "human_effort_pct": None if effort is None else effort / max_force_n * 100.0,
+        "path_deviation_m": None if deviation is None else _mean(deviation[rows.index.to_numpy()]),
     }
 
 
@@ -86,7 +127,9 @@ def _interval_labels(result: RunResult, scenario: Scenario) -> list[int]:
     return []
 
 
-def _intervals(result: RunResult, scenario: Scenario, ts: pd.DataFrame) -> list[dict[str, Any]]:
+def _intervals(
+    result: RunResult, scenario: Scenario, ts: pd.DataFrame, deviation: np.ndarray | None
+) -> list[dict[str, Any]]:
     max_force = scenario.human.arm.max_force_n
     t = ts["t"].to_numpy(dtype=float)
     labels = _interval_labels(result, scenario)
@@ -99,7 +142,7 @@ def _intervals(result: RunResult, scenario: Scenario, ts: pd.DataFrame) -> list[
                 "name": str(label),
                 "start_s": _num(rows["t"].min()) if len(rows) else None,
                 "end_s": _num(rows["t"].max()) if len(rows) else None,
-                **_row_stats(rows, max_force),
+                **_row_stats(rows, max_force, deviation),
             })
         return entries
 
@@ -116,7 +159,7 @@ def _intervals(result: RunResult, scenario: Scenario, ts: pd.DataFrame) -> list[
             names = result.segment_names
             name = names[index] if isinstance(index, int) and 0 <= index < len(names) else f"segment {index}"
         entries.append({"name": str(name), "start_s": _num(t0), "end_s": _num(t1),
-                        **_row_stats(ts[inside], max_force)})
+                        **_row_stats(ts[inside], max_force, deviation)})
     return entries
 
 
@@ -138,13 +181,18 @@ def compute_metrics(result: RunResult, scenario: Scenario) -> dict[str, Any]:
         ``ee_hand_velocity_rms_mps``: RMS of :math:`\| v_{ee} - v_{hand} \|` over the moving rows.
         ``human_effort_pct``: mean partner arm force over the moving rows, in % of
         ``human.arm.max_force_n`` (a simulated stand-in for the paper's %MVC).
+        ``path_deviation_m``: time mean over :math:`[t_s, t_e]` (as ``alignment_m``) of the
+        object's distance from its intended path, see :func:`path_deviation` (null for a
+        recorded motion).
         ``protective_stops``: number of ``protective_stop`` events.
         ``partner_gave_up_s``: when the partner gave up waiting for the robot (null if never).
         ``real_time_factor``, ``sim_s``, ``wall_s``; ``controller_median_ms``.
         ``intervals``: one entry per sub-movement (``segment_start`` to ``segment_end``; an
         unfinished one has ``end_s`` null and runs to the last row) or, when the segments
         carry ``interval`` labels, one per label over the rows whose ``interval`` column equals
-        it; each with ``name, start_s, end_s, alpha_mean, mean_force_n, human_effort_pct``.
+        it (the pauses after its sub-movements included, so consecutive sub-movements with one
+        label, such as lowering and lifting, form one interval); each with ``name, start_s,
+        end_s, alpha_mean, mean_force_n, human_effort_pct, path_deviation_m`` (row means).
         ``failure``: null, or what went wrong.
 
     Raises:
@@ -179,7 +227,8 @@ def compute_metrics(result: RunResult, scenario: Scenario) -> dict[str, Any]:
     ].to_numpy(dtype=float)
     v_err_sq = np.einsum("ij,ij->i", v_err, v_err)
     rms = _mean(v_err_sq)
-    stats = _row_stats(rows, scenario.human.arm.max_force_n)
+    deviation = path_deviation(ts, scenario)
+    stats = _row_stats(rows, scenario.human.arm.max_force_n, deviation)
     controller_ms = ts["controller_ms"].to_numpy(dtype=float)
 
     failure = result.failure
@@ -205,6 +254,9 @@ def compute_metrics(result: RunResult, scenario: Scenario) -> dict[str, Any]:
             _num(np.nanmedian(controller_ms)) if controller_ms.size and not np.all(np.isnan(controller_ms))
             else None
         ),
-        "intervals": _intervals(result, scenario, ts),
+        "path_deviation_m": (
+            None if deviation is None else _time_mean(ts["t"].to_numpy(dtype=float), deviation, t_start, t_end)
+        ),
+        "intervals": _intervals(result, scenario, ts, deviation),
         "failure": None if failure is None else str(failure),
     }
