@@ -208,7 +208,8 @@ def test_missing_column_is_named(tmp_path):
 
 def test_path_deviation_known_answer(tmp_path):
     # The script goes straight up (0.4 m); the marker midpoint moves (0.005 t, 0.2 t, 0) from its
-    # start (both markers move 0.2 m/s along y): it stays level, so its distance to the vertical path is its horizontal offset.
+    # start (both markers move 0.2 m/s along y): it stays level, so its distance to the vertical
+    # path is its horizontal offset.
     m = compute_metrics(run(), scenario(tmp_path))
     slope = math.hypot(0.005, 0.2)
     assert m["path_deviation_m"] == pytest.approx(slope * 4.0)  # time mean of slope t over [1, 7]

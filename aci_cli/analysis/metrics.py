@@ -255,7 +255,7 @@ def compute_metrics(result: RunResult, scenario: Scenario) -> dict[str, Any]:
             else None
         ),
         "path_deviation_m": (
-            None if deviation is None else _time_mean(ts["t"].to_numpy(dtype=float), deviation, t_start, t_end)
+            None if deviation is None else _time_mean(ts["t"].to_numpy(float), deviation, t_start, t_end)
         ),
         "intervals": _intervals(result, scenario, ts, deviation),
         "failure": None if failure is None else str(failure),
