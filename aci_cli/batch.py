@@ -323,7 +323,8 @@ def _init_worker(progress_queue: Any) -> None:
 
 
 def _work(job: Job, command: list[str]) -> RunOutcome:
-    """One run in a worker process: never raises, the error becomes the outcome's failure."""
+    """One run in a worker process (of the pool or of a Dask cluster): never raises, the error
+    becomes the outcome's failure."""
     last = [-1.0]
 
     def report(fraction: float) -> None:
@@ -348,13 +349,15 @@ def _terminate(executor: ProcessPoolExecutor) -> None:
             proc.terminate()
 
 
-def _run_serial(jobs: list[Job], bar: ProgressBar | None, command: list[str]) -> list[RunOutcome]:
+def _run_serial(
+    jobs: list[Job], bar: ProgressBar | None, command: list[str], noun: str = "runs"
+) -> list[RunOutcome]:
     outcomes: list[RunOutcome] = []
     n = len(jobs)
     for i, job in enumerate(jobs):
         def report(fraction: float, i: int = i, job: Job = job) -> None:
             if bar:
-                bar.update((i + SIM_SHARE * fraction) / n, f"{i}/{n} runs  {job.label}")
+                bar.update((i + SIM_SHARE * fraction) / n, f"{i}/{n} {noun}  {job.label}")
 
         try:
             outcomes.append(run_one(job.scenario, job.run_dir, progress=report, command=command))
@@ -364,12 +367,12 @@ def _run_serial(jobs: list[Job], bar: ProgressBar | None, command: list[str]) ->
                            f"{type(exc).__name__}: {exc}")
             )
         if bar:
-            bar.update((i + 1) / n, f"{i + 1}/{n} runs")
+            bar.update((i + 1) / n, f"{i + 1}/{n} {noun}")
     return outcomes
 
 
 def _run_pool(
-    jobs: list[Job], workers: int, bar: ProgressBar | None, command: list[str]
+    jobs: list[Job], workers: int, bar: ProgressBar | None, command: list[str], noun: str = "runs"
 ) -> list[RunOutcome]:
     ctx = mp.get_context("spawn")
     progress_queue = ctx.Queue()
@@ -405,13 +408,23 @@ def _run_pool(
                 if index not in outcomes:
                     fractions[index] = max(fractions[index], SIM_SHARE * fraction)
             if bar:
-                bar.update(sum(fractions) / n, f"{len(outcomes)}/{n} runs")
+                bar.update(sum(fractions) / n, f"{len(outcomes)}/{n} {noun}")
     except BaseException:
         _terminate(executor)
         raise
     executor.shutdown(wait=True)
     progress_queue.close()
     return [outcomes[job.index] for job in jobs]
+
+
+def run_jobs(
+    jobs: list[Job], workers: int, bar: ProgressBar | None, command: list[str], noun: str = "runs"
+) -> list[RunOutcome]:
+    """Every job's outcome, in the order of ``jobs``: one after another here for one worker, else in
+    a ``spawn`` pool of ``workers`` processes."""
+    if workers <= 1 or len(jobs) <= 1:
+        return _run_serial(jobs, bar, command, noun)
+    return _run_pool(jobs, min(workers, len(jobs)), bar, command, noun)
 
 
 def comparison_figures(outcomes: Sequence[RunOutcome], out_dir: Path) -> list[Path]:
@@ -457,10 +470,7 @@ def run_batch(
     workers = max(1, min(jobs or os.cpu_count() or 1, len(batch)))
     bar = ProgressBar(f"batch {len(batch)} runs x{workers}") if progress else None
     try:
-        if workers == 1:
-            outcomes = _run_serial(batch, bar, command)
-        else:
-            outcomes = _run_pool(batch, workers, bar, command)
+        outcomes = run_jobs(batch, workers, bar, command)
     finally:
         if bar:
             bar.close()

@@ -1,4 +1,4 @@
-"""The ``aci`` command line: parse, call, print. The work is done in config, batch, results, bench_*.
+"""The ``aci`` command line: parse, call, print. The work is done in config, batch, study, results, bench_*.
 
 Exit status: 0 for a finished run (also when the co-carry itself did not complete: that is a
 result), 1 when the simulation went wrong or the program failed, 2 for bad input
@@ -330,6 +330,50 @@ def demo(
         _batch(list(EXTREMITIES), None, set_, jobs, out or _fresh(RESULTS / f"extremities_{_stamp()}"),
                quiet, DEMO_COLUMNS)
         typer.echo(PAPER_OUTCOMES)
+
+
+@app.command()
+def study(
+    file: Annotated[Path, typer.Argument(help="Study file: a scenario YAML with a study: section.",
+                                         show_default=False)],
+    set_: SetOption = None,
+    jobs: JobsOption = None,
+    scheduler: Annotated[
+        str | None,
+        typer.Option("--scheduler", metavar="ADDRESS",
+                     help="Run the trials on this Dask scheduler (tcp://host:8786) instead of local "
+                     "processes; needs the extra aci[dask] and a study folder the workers share."),
+    ] = None,
+    out: Annotated[
+        Path | None, typer.Option("--out", "-o", help="Study folder (default: results/study_<name>).")
+    ] = None,
+    quiet: QuietOption = False,
+) -> None:
+    """The user study of Section VI: virtual subjects x controllers x repetitions, and the sign tests.
+
+    Writes <out>/subjects.csv, trials.csv (one row per trial), stats.csv (per metric and interval:
+    means, standard errors, sign-test p and stars), plots/ (Figs. 9a, 9b, 10) and one run folder
+    per trial under <out>/trials/. A rerun skips the trials already complete, so an interrupted
+    study resumes. Exit 1 if a trial's simulation failed, 2 for bad input.
+    """
+    from aci_cli.study.run import STATS, TRIALS, run_study
+
+    with _guard():
+        outcome = run_study(file, set_ or [], jobs, out, scheduler=scheduler, progress=not quiet,
+                            command=sys.argv)
+        stats = outcome.stats
+        a, b = outcome.controllers
+        columns = ("metric", "interval", f"{a}_mean", f"{a}_se", f"{b}_mean", f"{b}_se", "n", "p_value",
+                   "stars")
+        typer.echo(format_table(stats.to_dict("records"), columns))
+        typer.echo(f"{len(outcome.trials)} trials ({outcome.ran} run now, {outcome.resumed} done before)")
+        failed = outcome.failed
+        for r in failed.to_dict("records"):
+            _err(f"error: {r['run_dir']}: simulation failed: {r['failure']}")
+        typer.echo(f"trials: {outcome.out_dir / TRIALS}")
+        typer.echo(f"stats: {outcome.out_dir / STATS}")
+        if len(failed):
+            raise typer.Exit(1)
 
 
 @bench_app.command("wbc")

@@ -33,3 +33,10 @@ human:
 
 sim:
   duration_s: 40.0
+
+study:
+  seed: 0
+  subjects: 12
+  repetitions: 5
+  controllers: [aci, admittance]
+  plane_segment: lift   # the square of Fig. 8 at each subject's elbow height
