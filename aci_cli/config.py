@@ -346,11 +346,12 @@ class StudyConfig(Strict):
     mass_kg: tuple[PositiveFloat, NonNegativeFloat]
     plane_segment: str | None
 
-    @model_validator(mode="after")
-    def _two_controllers(self) -> StudyConfig:
-        if self.controllers[0] == self.controllers[1]:
-            raise ValueError(f"the two controllers must differ, got {list(self.controllers)}")
-        return self
+    @field_validator("controllers")
+    @classmethod
+    def _two_controllers(cls, v: tuple[str, str]) -> tuple[str, str]:
+        if v[0] == v[1]:
+            raise ValueError(f"the two controllers must differ, got {list(v)}")
+        return v
 
 
 class Scenario(Strict):

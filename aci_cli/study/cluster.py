@@ -49,7 +49,7 @@ def run_on_cluster(
         for job in jobs:
             key = f"aci-trial-{job.index}-{job.run_dir.as_posix()}"
             futures[client.submit(_work, job, command, key=key, pure=False)] = job
-        for future in as_completed(futures):
+        for future in as_completed(list(futures), loop=client.loop):
             job = futures[future]
             try:
                 outcomes[job.index] = future.result()

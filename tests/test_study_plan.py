@@ -1,0 +1,55 @@
+"""The trial plan: every subject x controller x repetition once, a recorded random order, stable seeds."""
+
+from __future__ import annotations
+
+from collections import Counter
+from pathlib import Path
+
+from aci_cli import config
+from aci_cli.study.plan import plan_trials, trial_scenarios
+from aci_cli.study.subjects import draw_subjects
+
+ROD_STUDY = Path(__file__).resolve().parents[1] / "scenarios" / "user_study_rod.yaml"
+
+
+def test_each_subject_runs_each_controller_r_times_in_a_random_order():
+    study, _ = config.load_study(ROD_STUDY)
+    people = draw_subjects(study)
+    trials = plan_trials(study, people)
+    assert len(trials) == 12 * 2 * 5
+    assert Counter((t.subject, t.controller) for t in trials) == {
+        (p.subject, c): 5 for p in people for c in ("aci", "admittance")}
+    orders = {}
+    for t in trials:
+        orders.setdefault(t.subject, []).append((t.order, t.controller, t.repetition))
+    for rows in orders.values():
+        assert [o for o, _, _ in rows] == list(range(1, 11))
+        for c in ("aci", "admittance"):
+            assert sorted(r for _, cc, r in rows if cc == c) == [1, 2, 3, 4, 5]
+    sequences = {tuple(c for _, c, _ in rows) for rows in orders.values()}
+    assert len(sequences) > 1  # randomised per subject, not one fixed order
+    assert len({t.seed for t in trials}) == len(trials)
+    first = trials[0]
+    assert first.run_dir == Path("trials") / first.subject / f"{first.controller}_r{first.repetition}"
+
+
+def test_trial_seeds_do_not_depend_on_how_many_subjects_there_are():
+    study, _ = config.load_study(ROD_STUDY)
+    few = plan_trials(study.model_copy(update={"subjects": 2}),
+                      draw_subjects(study.model_copy(update={"subjects": 2})))
+    all_trials = plan_trials(study, draw_subjects(study))
+    seeds = {(t.subject, t.controller, t.repetition): t.seed for t in all_trials}
+    assert all(seeds[(t.subject, t.controller, t.repetition)] == t.seed for t in few)
+
+
+def test_trial_scenarios_carry_controller_seed_and_subject():
+    study, base = config.load_study(ROD_STUDY, ["study.subjects=2", "study.repetitions=1"])
+    people = draw_subjects(study)
+    trials = plan_trials(study, people)
+    scenarios = trial_scenarios(study, base, people, trials, ROD_STUDY)
+    by_subject = {p.subject: p for p in people}
+    for trial, scenario in zip(trials, scenarios, strict=True):
+        assert scenario.controller.kind == trial.controller
+        assert scenario.sim.seed == trial.seed
+        assert scenario.name == f"user_study_rod_{trial.subject}_r{trial.repetition}"
+        assert scenario.human.reaction_time_s == by_subject[trial.subject].reaction_time_s

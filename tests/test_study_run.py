@@ -1,0 +1,152 @@
+"""``aci study`` on a reduced real study: its files, resume, --jobs 1 == --jobs 2, a Dask cluster, errors.
+
+The study is tests/data/study_rod_short.yaml: 2 subjects x 2 controllers x 1 repetition on a
+Fig. 8 path a few centimetres long (3-4 simulated seconds per trial).
+"""
+
+from __future__ import annotations
+
+import json
+import shutil
+import sys
+from pathlib import Path
+
+import pandas as pd
+import pytest
+from typer.testing import CliRunner
+
+from aci_cli import cli, results
+from aci_cli.study import cluster
+from aci_cli.study.run import PLOTS, STATS, STUDY_FILE, SUBJECTS, TRIALS, run_study
+
+SHORT = Path(__file__).resolve().parent / "data" / "study_rod_short.yaml"
+
+
+@pytest.fixture(scope="module")
+def serial(tmp_path_factory):
+    out = tmp_path_factory.mktemp("study") / "jobs1"
+    outcome = run_study(SHORT, [], 1, out, progress=False, command=["aci", "study"])
+    return out, outcome
+
+
+def _csv(out: Path) -> str:
+    return (out / TRIALS).read_text()
+
+
+def test_study_writes_its_tables_figures_and_run_folders(serial):
+    out, outcome = serial
+    assert (outcome.ran, outcome.resumed) == (4, 0)
+    for name in (STUDY_FILE, SUBJECTS, TRIALS, STATS):
+        assert (out / name).is_file()
+    for fig in ("fig9a_alpha.png", "fig9b_force.png", "fig10_performance.png"):
+        assert (out / PLOTS / fig).stat().st_size > 5000
+    trials = pd.read_csv(out / TRIALS)
+    assert list(trials.columns[:5]) == ["subject", "controller", "repetition", "order", "seed"]
+    assert len(trials) == 4 and set(trials["subject"]) == {"s01", "s02"}
+    assert sorted(trials.groupby("subject")["order"].apply(list).sum()) == [1, 1, 2, 2]
+    assert trials["completed"].all() and trials["failure"].isna().all()
+    assert not any("wall" in c or "real_time" in c or "controller_ms" in c for c in trials.columns)
+    for row in trials.itertuples():
+        run = out / row.run_dir
+        assert results.is_complete(run)
+        m = json.loads((run / results.METRICS).read_text())
+        assert [i["name"] for i in m["intervals"]] == ["1", "2", "3", "4", "5"]  # one entry per label
+        assert m["completion_time_s"] == pytest.approx(row.completion_time_s, rel=1e-8)
+        assert m["intervals"][1]["mean_force_n"] == pytest.approx(row.mean_force_n_i2, rel=1e-8)
+        assert row.path_deviation_m > 0.0 and row.human_effort_pct_i3 > 0.0
+    # ACI adapts, admittance has no alpha
+    assert (trials.loc[trials["controller"] == "admittance", "alpha_mean_i1"] == 0.0).all()
+    assert (trials.loc[trials["controller"] == "aci", "alpha_mean"] > 0.0).all()
+    subjects = pd.read_csv(out / SUBJECTS)
+    assert list(subjects["subject"]) == ["s01", "s02"] and list(subjects["sex"]) == ["female", "male"]
+    stats = pd.read_csv(out / STATS, keep_default_na=False)
+    whole = stats[stats["interval"] == ""]
+    assert list(whole["metric"]) == [
+        "completion_time_s", "alignment_m", "human_effort_pct", "path_deviation_m"]
+    per = stats[stats["interval"] != ""]
+    assert set(per["metric"]) == {"alpha_mean", "mean_force_n", "human_effort_pct", "path_deviation_m"}
+    assert sorted(set(per["interval"].astype(int))) == [1, 2, 3, 4, 5]
+    assert (stats["n"] == 2).all()
+    row = whole[whole["metric"] == "completion_time_s"].iloc[0]
+    means = trials.groupby("controller")["completion_time_s"].mean()
+    assert float(row["aci_mean"]) == pytest.approx(means["aci"], rel=1e-8)
+    assert float(row["admittance_mean"]) == pytest.approx(means["admittance"], rel=1e-8)
+
+
+def test_rerun_resumes_and_reruns_only_what_is_missing(serial, tmp_path):
+    out, _ = serial
+    copy = tmp_path / "copy"
+    shutil.copytree(out, copy)
+    again = run_study(SHORT, [], 1, copy, progress=False)
+    assert (again.ran, again.resumed) == (0, 4)
+    assert _csv(copy) == _csv(out)
+    first = pd.read_csv(out / TRIALS)["run_dir"].iloc[0]
+    (copy / first / results.METRICS).unlink()  # an interrupted trial
+    again = run_study(SHORT, [], 1, copy, progress=False)
+    assert (again.ran, again.resumed) == (1, 3)
+    assert _csv(copy) == _csv(out)
+
+
+def test_jobs_2_gives_the_same_trials_csv(serial, tmp_path):
+    out, _ = serial
+    parallel = run_study(SHORT, [], 2, tmp_path / "jobs2", progress=False)
+    assert parallel.ran == 4
+    assert _csv(tmp_path / "jobs2") == _csv(out)
+
+
+def test_a_dask_cluster_gives_the_same_trials_csv(serial, tmp_path):
+    distributed = pytest.importorskip("distributed", reason="the optional extra aci[dask]")
+    out, _ = serial
+    copy = tmp_path / "dask"
+    shutil.copytree(out, copy)
+    trials = pd.read_csv(out / TRIALS)
+    for run_dir in trials["run_dir"].iloc[:2]:  # two trials for the cluster, two done before
+        shutil.rmtree(copy / run_dir)
+    with distributed.LocalCluster(n_workers=1, threads_per_worker=1, processes=False, protocol="tcp",
+                                  host="127.0.0.1", dashboard_address=None) as local:
+        assert local.scheduler_address.startswith("tcp://127.0.0.1:")
+        outcome = run_study(SHORT, [], None, copy, scheduler=local.scheduler_address, progress=False)
+    assert (outcome.ran, outcome.resumed) == (2, 2)
+    assert _csv(copy) == _csv(out)
+
+
+# --- the command -----------------------------------------------------------------------------------
+
+
+def invoke(*args):
+    return CliRunner().invoke(cli.app, [str(a) for a in args])
+
+
+def test_cli_study_prints_stats_and_resumes(serial, tmp_path):
+    out, _ = serial
+    copy = tmp_path / "cli"
+    shutil.copytree(out, copy)
+    res = invoke("study", SHORT, "--out", copy, "--quiet")
+    assert res.exit_code == 0, res.output
+    assert "completion_time_s" in res.stdout and "p_value" in res.stdout
+    assert "4 trials (0 run now, 4 done before)" in res.stdout
+
+
+def test_cli_study_bad_input_exits_2(tmp_path):
+    res = invoke("study", SHORT, "--set", "study.repetitions=0", "--out", tmp_path / "x")
+    assert res.exit_code == 2 and "study.repetitions" in res.stderr and "Traceback" not in res.output
+    plain = Path(__file__).resolve().parents[1] / "scenarios" / "extremities_rigid_rod.yaml"
+    res = invoke("study", plain, "--out", tmp_path / "y")
+    assert res.exit_code == 2 and "study: required key is missing" in res.stderr
+    assert not (tmp_path / "x").exists() and not (tmp_path / "y").exists()
+
+
+def test_cli_unreachable_scheduler_exits_2(tmp_path, monkeypatch):
+    pytest.importorskip("distributed")
+    monkeypatch.setattr(cluster, "CONNECT_TIMEOUT_S", 1.0)
+    res = invoke("study", SHORT, "--scheduler", "tcp://127.0.0.1:9", "--out", tmp_path / "z")
+    assert res.exit_code == 2 and "Traceback" not in res.output
+    assert "--scheduler: tcp://127.0.0.1:9: no Dask scheduler answers there" in res.stderr
+    assert not (tmp_path / "z").exists()
+
+
+def test_cli_scheduler_without_dask_exits_2(tmp_path, monkeypatch):
+    monkeypatch.setitem(sys.modules, "distributed", None)  # import distributed -> ImportError
+    res = invoke("study", SHORT, "--scheduler", "tcp://127.0.0.1:8786", "--out", tmp_path / "z")
+    assert res.exit_code == 2 and "dask.distributed is not installed" in res.stderr
+    assert "pip install 'aci[dask]'" in res.stderr

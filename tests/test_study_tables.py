@@ -1,0 +1,78 @@
+"""trials.csv rows and stats.csv from hand-made trials with known sign-test answers."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from aci_cli.study.plan import Trial
+from aci_cli.study.tables import INTERVAL_METRICS, TRIAL_METRICS, stats_table, subject_means, trial_row
+
+
+def metrics(time_s: float, force: list[float]) -> dict:
+    return {
+        "completed": True, "completion_time_s": time_s, "alignment_m": 0.01, "mean_force_n": 5.0,
+        "peak_force_n": 9.0, "alpha_mean": 0.3, "human_effort_pct": 20.0, "path_deviation_m": 0.02,
+        "protective_stops": 0, "wall_s": 123.0, "real_time_factor": 2.0,
+        "intervals": [{"name": str(i + 1), "alpha_mean": 0.1 * i, "mean_force_n": f,
+                       "human_effort_pct": 10.0, "path_deviation_m": 0.01} for i, f in enumerate(force)],
+    }
+
+
+def test_trial_row_has_keys_metrics_and_intervals_and_no_wall_clock():
+    trial = Trial("s03", "aci", 2, 7, 99)
+    row = trial_row(trial, [1, 2, 3], metrics(4.0, [1.0, 2.0]), None)
+    assert list(row)[:5] == ["subject", "controller", "repetition", "order", "seed"]
+    assert [row[k] for k in list(row)[:5]] == ["s03", "aci", 2, 7, 99]
+    assert all(k in row for k in TRIAL_METRICS) and "wall_s" not in row and "real_time_factor" not in row
+    assert row["mean_force_n_i2"] == 2.0 and row["alpha_mean_i1"] == 0.0
+    assert all(row[f"{m}_i3"] is None for m in INTERVAL_METRICS)  # interval 3 never reached
+    assert row["run_dir"] == "trials/s03/aci_r2" and row["failure"] is None
+    failed = trial_row(trial, [1], None, "NaN at t = 3 s")
+    assert failed["completion_time_s"] is None and failed["failure"] == "NaN at t = 3 s"
+
+
+def _trials(n_subjects: int, aci_time, adm_time) -> pd.DataFrame:
+    rows = []
+    for s in range(n_subjects):
+        for rep in (1, 2):
+            for c, t in (("aci", aci_time(s, rep)), ("admittance", adm_time(s, rep))):
+                rows.append(trial_row(Trial(f"s{s + 1:02d}", c, rep, 0, 0), [1, 2],
+                                      metrics(t, [1.0 + s, 3.0]), None))
+    return pd.DataFrame(rows)
+
+
+def test_subject_means_average_the_repetitions():
+    table = _trials(3, lambda s, r: 10.0 + r, lambda s, r: 20.0 + s)
+    means = subject_means(table, "completion_time_s", ["aci", "admittance"])
+    np.testing.assert_allclose(means["aci"], [11.5, 11.5, 11.5])
+    np.testing.assert_allclose(means["admittance"], [20.0, 21.0, 22.0])
+
+
+def test_stats_twelve_subjects_all_faster_with_aci():
+    table = _trials(12, lambda s, r: 10.0 + s + 0.1 * r, lambda s, r: 15.0 + s)
+    stats = stats_table(table, ("aci", "admittance"), [1, 2])
+    assert list(stats.columns) == ["metric", "interval", "aci_mean", "aci_se", "admittance_mean",
+                                   "admittance_se", "n", "p_value", "stars", "ties"]
+    row = stats[(stats["metric"] == "completion_time_s")].iloc[0]
+    assert row["interval"] == "" and row["n"] == 12 and row["ties"] == 0
+    assert row["p_value"] == pytest.approx(2 / 4096) and row["stars"] == "***"
+    assert row["aci_mean"] == pytest.approx(15.65) and row["admittance_mean"] == pytest.approx(20.5)
+    assert row["aci_se"] == pytest.approx(np.std(np.arange(12), ddof=1) / math.sqrt(12))
+    # the same value under both controllers: all ties, no test
+    same = stats[(stats["metric"] == "alignment_m")].iloc[0]
+    assert same["ties"] == 12 and pd.isna(same["p_value"]) and same["stars"] == ""
+    assert set(stats.loc[stats["interval"] != "", "interval"]) == {1, 2}
+    assert list(stats.loc[stats["interval"] != "", "metric"].unique()) == [
+        "alpha_mean", "mean_force_n", "human_effort_pct", "path_deviation_m"]
+
+
+def test_stats_a_failed_trial_leaves_the_subjects_other_repetition():
+    table = _trials(5, lambda s, r: 10.0, lambda s, r: 12.0)
+    table.loc[(table["subject"] == "s01") & (table["controller"] == "aci") & (table["repetition"] == 1),
+              "completion_time_s"] = None
+    row = stats_table(table, ("aci", "admittance"), [1]).iloc[0]
+    assert row["n"] == 5 and row["p_value"] == pytest.approx(2 / 32)
