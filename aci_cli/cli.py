@@ -366,6 +366,17 @@ def study(
         columns = ("metric", "interval", f"{a}_mean", f"{a}_se", f"{b}_mean", f"{b}_se", "n", "p_value",
                    "stars")
         typer.echo(format_table(stats.to_dict("records"), columns))
+        if outcome.controllers == ("aci", "admittance"):
+            from aci_cli.study.findings import check_findings
+
+            try:
+                findings = check_findings(stats)
+            except KeyError:  # not the five intervals of Fig. 8
+                findings = []
+            if findings:
+                typer.echo("the paper's findings (Sec. VI.E):")
+            for f in findings:
+                typer.echo(f"  {'yes' if f.holds else 'NO ':<4}{f.claim}  ({f.detail})")
         typer.echo(f"{len(outcome.trials)} trials ({outcome.ran} run now, {outcome.resumed} done before)")
         failed = outcome.failed
         for r in failed.to_dict("records"):

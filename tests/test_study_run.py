@@ -124,6 +124,7 @@ def test_cli_study_prints_stats_and_resumes(serial, tmp_path):
     res = invoke("study", SHORT, "--out", copy, "--quiet")
     assert res.exit_code == 0, res.output
     assert "completion_time_s" in res.stdout and "p_value" in res.stdout
+    assert "the paper's findings" in res.stdout and "alpha: interval 1 the highest" in res.stdout
     assert "4 trials (0 run now, 4 done before)" in res.stdout
 
 

@@ -1,0 +1,51 @@
+"""The paper's findings as checks on a stats table: one that reproduces them, and ones that do not."""
+
+from __future__ import annotations
+
+import pandas as pd
+import pytest
+
+from aci_cli.study.findings import check_findings
+
+
+def stats(alpha=(0.95, 0.05, 0.6, 0.25, 0.62), force_p=(0.01, 0.4, 0.02, 0.003, 0.04),
+          time=(20.0, 30.0, 2 / 4096), alignment=(0.01, 0.03, 2 / 4096)) -> pd.DataFrame:
+    rows = [{"metric": metric, "interval": "", "aci_mean": a, "admittance_mean": b, "p_value": p}
+            for metric, (a, b, p) in (("completion_time_s", time), ("alignment_m", alignment))]
+    for i in range(1, 6):
+        rows.append({"metric": "alpha_mean", "interval": i, "aci_mean": alpha[i - 1], "admittance_mean": 0.0,
+                     "p_value": 2 / 4096})
+        rows.append({"metric": "mean_force_n", "interval": i, "aci_mean": 5.0, "admittance_mean": 8.0,
+                     "p_value": force_p[i - 1]})
+    return pd.DataFrame(rows)
+
+
+def failed(findings) -> list[str]:
+    return [f.claim for f in findings if not f.holds]
+
+
+def test_the_papers_numbers_reproduce_every_finding():
+    findings = check_findings(stats())
+    assert len(findings) == 11 and failed(findings) == []
+
+
+def test_alpha_order_broken():
+    # interval 4 above intervals 3 and 5, and 3 and 5 far apart
+    out = failed(check_findings(stats(alpha=(0.95, 0.05, 0.3, 0.7, 0.6))))
+    assert out == ["alpha: intervals 3 and 5 between 2 and 1, close to each other",
+                   "alpha: interval 4 between interval 2 and intervals 3, 5"]
+
+
+def test_significance_is_required_unless_only_directions_are_checked():
+    weak = stats(time=(20.0, 30.0, 0.03), force_p=(0.2, 0.01, 0.02, 0.003, 0.04))
+    assert failed(check_findings(weak)) == ["completion_time_s: lower with ACI, p < 0.001",
+                                            "force, interval 1: lower with ACI, p < 0.05",
+                                            "force, interval 2: no significant difference"]
+    assert failed(check_findings(weak, significance=False)) == []
+    slower = stats(time=(31.0, 30.0, 0.5))
+    assert failed(check_findings(slower, significance=False)) == ["completion_time_s: lower with ACI"]
+
+
+def test_missing_rows_are_named():
+    with pytest.raises(KeyError, match="alpha_mean"):
+        check_findings(stats().query("metric != 'alpha_mean'"))
