@@ -72,7 +72,8 @@ def _file(bad_files, case):
 
 
 @pytest.mark.parametrize(
-    "command", [[], ["validate"], ["run"], ["batch"], ["demo"], ["bench"], ["bench", "wbc"], ["bench", "sim"]]
+    "command",
+    [[], ["validate"], ["run"], ["batch"], ["demo"], ["study"], ["bench"], ["bench", "wbc"], ["bench", "sim"]],
 )
 def test_every_command_has_help(command):
     res = invoke(*command, "--help")
@@ -82,7 +83,7 @@ def test_every_command_has_help(command):
 
 def test_top_level_lists_the_commands():
     out = invoke("--help").output
-    for name in ("validate", "run", "batch", "demo", "bench"):
+    for name in ("validate", "run", "batch", "demo", "study", "bench"):
         assert name in out
 
 
