@@ -73,7 +73,8 @@ def _file(bad_files, case):
 
 @pytest.mark.parametrize(
     "command",
-    [[], ["validate"], ["run"], ["batch"], ["demo"], ["study"], ["bench"], ["bench", "wbc"], ["bench", "sim"]],
+    [[], ["validate"], ["run"], ["batch"], ["demo"], ["study"], ["bench"], ["bench", "wbc"],
+     ["bench", "sim"]],
 )
 def test_every_command_has_help(command):
     res = invoke(*command, "--help")

@@ -17,7 +17,7 @@ from typer.testing import CliRunner
 
 from aci_cli import cli, results
 from aci_cli.study import cluster
-from aci_cli.study.run import PLOTS, STATS, STUDY_FILE, SUBJECTS, TRIALS, run_study
+from aci_cli.study.run import PLOTS, STATS, STUDY_FILE, SUBJECTS, TRIALS, is_done, plan_study, run_study
 
 SHORT = Path(__file__).resolve().parent / "data" / "study_rod_short.yaml"
 
@@ -73,18 +73,19 @@ def test_study_writes_its_tables_figures_and_run_folders(serial):
     assert float(row["admittance_mean"]) == pytest.approx(means["admittance"], rel=1e-8)
 
 
-def test_rerun_resumes_and_reruns_only_what_is_missing(serial, tmp_path):
+def test_rerun_skips_the_complete_trials(serial, tmp_path):
     out, _ = serial
     copy = tmp_path / "copy"
     shutil.copytree(out, copy)
     again = run_study(SHORT, [], 1, copy, progress=False)
     assert (again.ran, again.resumed) == (0, 4)
     assert _csv(copy) == _csv(out)
-    first = pd.read_csv(out / TRIALS)["run_dir"].iloc[0]
-    (copy / first / results.METRICS).unlink()  # an interrupted trial
-    again = run_study(SHORT, [], 1, copy, progress=False)
-    assert (again.ran, again.resumed) == (1, 3)
-    assert _csv(copy) == _csv(out)
+    # a complete folder of another scenario (a changed study file) does not count as done
+    plan = plan_study(SHORT)
+    run_dir, scenario = out / plan.trials[0].run_dir, plan.scenarios[0]
+    assert is_done(run_dir, scenario)
+    other = scenario.model_copy(update={"sim": scenario.sim.model_copy(update={"seed": 1})})
+    assert not is_done(run_dir, other)
 
 
 def test_jobs_2_gives_the_same_trials_csv(serial, tmp_path):
@@ -99,9 +100,9 @@ def test_a_dask_cluster_gives_the_same_trials_csv(serial, tmp_path):
     out, _ = serial
     copy = tmp_path / "dask"
     shutil.copytree(out, copy)
-    trials = pd.read_csv(out / TRIALS)
-    for run_dir in trials["run_dir"].iloc[:2]:  # two trials for the cluster, two done before
-        shutil.rmtree(copy / run_dir)
+    first, second = pd.read_csv(out / TRIALS)["run_dir"].iloc[:2]
+    shutil.rmtree(copy / first)  # never started
+    (copy / second / results.METRICS).unlink()  # interrupted before its metrics were written
     with distributed.LocalCluster(n_workers=1, threads_per_worker=1, processes=False, protocol="tcp",
                                   host="127.0.0.1", dashboard_address=None) as local:
         assert local.scheduler_address.startswith("tcp://127.0.0.1:")

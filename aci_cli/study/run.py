@@ -66,7 +66,7 @@ def interval_labels(scenario: Scenario) -> list[int]:
     return sorted({seg.interval for seg in motion.segments if seg.interval is not None})
 
 
-def _is_done(run_dir: Path, scenario: Scenario) -> bool:
+def is_done(run_dir: Path, scenario: Scenario) -> bool:
     """Complete, and run with the scenario the plan gives the trial now (not an older study's)."""
     if not results.is_complete(run_dir):
         return False
@@ -143,7 +143,7 @@ def _run(plan: StudyPlan, out: Path, jobs: int | None, client: Any, scheduler: s
     subjects.to_csv(out / SUBJECTS, index=False, float_format=results.CSV_FLOAT_FORMAT)
 
     run_dirs = [out / trial.run_dir for trial in plan.trials]
-    todo = [(d, sc) for d, sc in zip(run_dirs, plan.scenarios, strict=True) if not _is_done(d, sc)]
+    todo = [(d, sc) for d, sc in zip(run_dirs, plan.scenarios, strict=True) if not is_done(d, sc)]
     todo_jobs = [Job(i, str(plan.file), sc, d) for i, (d, sc) in enumerate(todo)]
     resumed = len(run_dirs) - len(todo_jobs)
     by_dir = {o.run_dir: o for o in _execute(todo_jobs, jobs, client, scheduler, progress, command, resumed)}
