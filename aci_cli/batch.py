@@ -250,6 +250,7 @@ class Job:
     file: str
     scenario: Scenario
     run_dir: Path
+    figure: bool = True  # draw the run's plots/run.png
 
     @property
     def label(self) -> str:
@@ -333,7 +334,7 @@ def _work(job: Job, command: list[str]) -> RunOutcome:
             _progress_queue.put((job.index, fraction))
 
     try:
-        return run_one(job.scenario, job.run_dir, progress=report, command=command)
+        return run_one(job.scenario, job.run_dir, progress=report, figure=job.figure, command=command)
     except Exception as exc:
         return RunOutcome(
             job.scenario.name, job.scenario.controller.kind, job.run_dir, None,
@@ -360,7 +361,9 @@ def _run_serial(
                 bar.update((i + SIM_SHARE * fraction) / n, f"{i}/{n} {noun}  {job.label}")
 
         try:
-            outcomes.append(run_one(job.scenario, job.run_dir, progress=report, command=command))
+            outcomes.append(
+                run_one(job.scenario, job.run_dir, progress=report, figure=job.figure, command=command)
+            )
         except Exception as exc:
             outcomes.append(
                 RunOutcome(job.scenario.name, job.scenario.controller.kind, job.run_dir, None,

@@ -48,7 +48,7 @@ def test_study_writes_its_tables_figures_and_run_folders(serial):
     assert not any("wall" in c or "real_time" in c or "controller_ms" in c for c in trials.columns)
     for row in trials.itertuples():
         run = out / row.run_dir
-        assert results.is_complete(run)
+        assert results.is_complete(run) and not (run / results.RUN_FIGURE).exists()
         m = json.loads((run / results.METRICS).read_text())
         assert [i["name"] for i in m["intervals"]] == ["1", "2", "3", "4", "5"]  # one entry per label
         assert m["completion_time_s"] == pytest.approx(row.completion_time_s, rel=1e-8)

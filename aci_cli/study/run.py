@@ -5,7 +5,8 @@ A study file is a scenario YAML with a ``study:`` section (:class:`aci_cli.confi
 
     study.yaml       the study section and the resolved scenario it was run with
     subjects.csv     one row per virtual subject (aci_cli.study.subjects)
-    trials/<subject>/<controller>_r<repetition>/   one run folder per trial (aci_cli.results)
+    trials/<subject>/<controller>_r<repetition>/   one run folder per trial (aci_cli.results),
+                     without its plots/run.png
     trials.csv       one row per trial (aci_cli.study.tables)
     stats.csv        the paired comparison per metric and interval
     plots/fig9a_alpha.png, plots/fig9b_force.png, plots/fig10_performance.png
@@ -144,7 +145,9 @@ def _run(plan: StudyPlan, out: Path, jobs: int | None, client: Any, scheduler: s
 
     run_dirs = [out / trial.run_dir for trial in plan.trials]
     todo = [(d, sc) for d, sc in zip(run_dirs, plan.scenarios, strict=True) if not is_done(d, sc)]
-    todo_jobs = [Job(i, str(plan.file), sc, d) for i, (d, sc) in enumerate(todo)]
+    # No plots/run.png per trial: 120 of them would cost ~7 % of a study's time, and
+    # `aci run <trial>/scenario.yaml` redraws any one exactly.
+    todo_jobs = [Job(i, str(plan.file), sc, d, figure=False) for i, (d, sc) in enumerate(todo)]
     resumed = len(run_dirs) - len(todo_jobs)
     by_dir = {o.run_dir: o for o in _execute(todo_jobs, jobs, client, scheduler, progress, command, resumed)}
 
