@@ -97,3 +97,9 @@ def test_a_recorded_motion_cannot_be_a_study(tmp_path):
     with pytest.raises(ScenarioError) as info:
         subj.draw_subjects(cfg)[0].apply(base, 1.0, None, ROD_STUDY)
     assert info.value.key == "human.motion.kind"
+
+
+def test_a_spread_that_gives_a_negative_mass_is_rejected():
+    with pytest.raises(ScenarioError) as info:
+        subj.draw_subjects(study(mass_kg=(64.9, 60.0)), ROD_STUDY)
+    assert info.value.key == "study.mass_kg" and info.value.file == str(ROD_STUDY)

@@ -155,8 +155,9 @@ def draw_subjects(study: StudyConfig, source: str | Path = "study") -> list[Subj
     z_mass = _standardised(rho * z_height + math.sqrt(1.0 - rho**2) * draws[:, 1])
     height_cm = study.height_cm[0] + study.height_cm[1] * z_height
     mass_kg = study.mass_kg[0] + study.mass_kg[1] * z_mass
-    if np.any(height_cm <= 0) or np.any(mass_kg <= 0):
-        raise ScenarioError(source, "study.mass_kg", "the population's spread gives a subject a size <= 0")
+    for key, values in (("study.height_cm", height_cm), ("study.mass_kg", mass_kg)):
+        if np.any(values <= 0):
+            raise ScenarioError(source, key, "the standard deviation is too large: a subject's value is <= 0")
     r = FEMALE_STRENGTH_RATIO
     s_sex = np.where(female, 2.0 * r / (1.0 + r), 2.0 / (1.0 + r))
     strength = s_sex * (mass_kg / study.mass_kg[0]) ** STRENGTH_MASS_EXPONENT
