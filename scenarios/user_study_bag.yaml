@@ -65,3 +65,13 @@ human:
 
 sim:
   duration_s: 60.0
+
+# `aci study scenarios/user_study_bag.yaml --jobs 2`: the paper's 12 subjects (6 female, 6 male,
+# 172.4 +- 10.1 cm, 64.9 +- 16.2 kg) x 2 controllers x 5 repetitions; each subject's plane height,
+# pace, arm and reaction come from aci_cli/study/subjects.py. `aci run` ignores this section.
+study:
+  seed: 0
+  subjects: 12
+  repetitions: 5
+  controllers: [aci, admittance]
+  plane_segment: lift             # the square of Fig. 8 at each subject's elbow height
