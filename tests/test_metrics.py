@@ -262,3 +262,13 @@ def test_path_deviation_follows_the_polyline(tmp_path):
         ts[f"human_marker_{axis}"] = centres[:, i] + 7.0 + (0.5 if axis == "x" else 0.0)
     d = path_deviation(ts, sc)
     np.testing.assert_allclose(d, [0.0, 0.05, 0.05, math.hypot(0.2, 0.03), math.hypot(0.1, 0.1)], atol=1e-12)
+
+
+def test_alpha_mean_leaves_out_the_rows_where_the_still_partner_rule_set_it(tmp_path):
+    ts = timeseries()
+    first = np.flatnonzero(SEG0)[:5]  # the sub-movement's slow start: the rule holds, alpha set to 0
+    ts.loc[first, "alpha"], ts.loc[first, "partner_still"] = 0.0, 1
+    m = compute_metrics(run(ts=ts), scenario(tmp_path))
+    assert m["alpha_mean"] == pytest.approx((15 * 0.2 + 20 * 0.8) / 35)
+    assert m["intervals"][0]["alpha_mean"] == pytest.approx(0.2)
+    assert m["mean_force_n"] == pytest.approx(5.0)  # the other metrics keep every moving row

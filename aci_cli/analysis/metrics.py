@@ -103,11 +103,19 @@ def _time_mean(t: np.ndarray, d: np.ndarray, t_s: float, t_e: float) -> float | 
     return _num(np.trapezoid(d, t) / (t[-1] - t[0]))  # integral / (t_e - t_s), trapezoidal
 
 
+def _measured_alpha(rows: pd.DataFrame) -> np.ndarray:
+    """alpha on the rows where Eq. 4 measured it: not where the still-partner rule set it (0/0)."""
+    alpha = rows["alpha"].to_numpy(dtype=float)
+    if "partner_still" not in rows:
+        return alpha
+    return alpha[rows["partner_still"].to_numpy(dtype=float) != 1]
+
+
 def _row_stats(rows: pd.DataFrame, max_force_n: float, deviation: np.ndarray | None) -> dict[str, Any]:
     force = _norm(rows, ("f_x", "f_y", "f_z"))
     effort = _mean(rows["human_force_n"].to_numpy(dtype=float))
     return {
-        "alpha_mean": _mean(rows["alpha"].to_numpy(dtype=float)),
+        "alpha_mean": _mean(_measured_alpha(rows)),
         "mean_force_n": _mean(force),
         "human_effort_pct": None if effort is None else effort / max_force_n * 100.0,
         "path_deviation_m": None if deviation is None else _mean(deviation[rows.index.to_numpy()]),
@@ -194,7 +202,9 @@ def compute_metrics(result: RunResult, scenario: Scenario) -> dict[str, Any]:
         ``segment_start`` and :math:`t_e` the ``script_complete`` time (else the last row).
         ``mean_force_n`` / ``peak_force_n``: :math:`\|f\|` of the F/T force, mean over the rows
         where the partner moves / peak over all rows.
-        ``alpha_mean``: mean :math:`\alpha` over the moving rows.
+        ``alpha_mean``: mean :math:`\alpha` over the moving rows where the hand moved enough for
+        Eq. 4 to be defined (``partner_still`` 0): there the still-partner rule sets it to 0, where
+        the paper's literal Eq. 4 gives about 1; either value would measure the rule, not the object.
         ``ee_hand_velocity_rms_mps``: RMS of :math:`\| v_{ee} - v_{hand} \|` over the moving rows.
         ``human_effort_pct``: mean partner arm force over the moving rows, in % of
         ``human.arm.max_force_n`` (a simulated stand-in for the paper's %MVC).

@@ -26,6 +26,8 @@ class InterfaceOutput:
 
     Attributes:
         alpha: Adaptive index of Eq. 4, in [0, 1].
+        partner_still: The still-partner rule held this step (the hand moved less than
+            ``rest_displacement_m`` over W_l): Eq. 4 is 0/0 and alpha was set, not measured.
         zeta: Rotation intention: 1 while a planned rotation runs (Alg. 1, Eq. 6), else 0.
         v_adm: Admittance velocity of Eq. 3 [m/s], shape (3,).
         v_trans: Translational reference of Eq. 5 [m/s], shape (3,).
@@ -40,6 +42,7 @@ class InterfaceOutput:
     """
 
     alpha: float
+    partner_still: bool
     zeta: float
     v_adm: np.ndarray
     v_trans: np.ndarray
@@ -119,6 +122,7 @@ class CollaborativeInterface:
         """
         v_adm = self.admittance.step(force)
         v_trans, alpha = self.translation.step(v_adm, v_h)
+        still = self.translation.still
         rot = None
         if self.rotation is not None:
             if body is None:
@@ -135,6 +139,7 @@ class CollaborativeInterface:
         nan = float("nan")
         return InterfaceOutput(
             alpha=float(alpha),
+            partner_still=still,
             zeta=zeta,
             v_adm=_frozen(v_adm),
             v_trans=_frozen(v_trans),

@@ -111,6 +111,7 @@ class ObjectTranslation:
         self._sum_h = np.zeros(3)
         self._head = 0
         self.alpha = 0.0
+        self.still = True  # the still-partner rule holds (in every mode; Eq. 4 is 0/0 then)
 
     def _push(self, v_adm: np.ndarray, v_h: np.ndarray) -> None:
         i = self._head
@@ -127,7 +128,7 @@ class ObjectTranslation:
         return float(np.linalg.norm(self._sum_h)) * self.dt < self.gains.rest_displacement_m
 
     def _adaptive_index(self) -> float:
-        if self._partner_still():
+        if self.still:
             return 0.0  # force only (see the class docstring)
         disp_adm, disp_h = (float(np.linalg.norm(d)) for d in self.integrals)
         alpha = 1.0 - disp_adm / (disp_h + self.gains.epsilon)  # Eq. 4
@@ -146,11 +147,12 @@ class ObjectTranslation:
         """
         v_adm = _vec3("v_adm", v_adm)
         v_h = _vec3("v_h", v_h)
+        self._push(v_adm, v_h)
+        self.still = self._partner_still()
         if self.mode == "admittance":
             return v_adm.copy(), 0.0
-        self._push(v_adm, v_h)
         if self.mode == "teleop":
-            self.alpha = 0.0 if self._partner_still() else 1.0
+            self.alpha = 0.0 if self.still else 1.0
             return self.alpha * v_h, self.alpha
         self.alpha = self._adaptive_index()
         v_trans = v_adm + self.alpha * v_h  # Eq. 5

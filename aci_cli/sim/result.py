@@ -56,6 +56,7 @@ TIMESERIES_COLUMNS = (
     "segment",  # index of the current sub-movement (-1 before, n after the last)
     "interval",  # interval label of the current sub-movement (0 when none)
     "moving",  # 1 while the partner's script is inside a sub-movement
+    "partner_still",  # 1 while the still-partner rule holds (Eq. 4 undefined; alpha set to 0)
     "protective_stop",  # 1 while a protective stop holds the robot
     "controller_ms",  # wall time of the controller step
 )

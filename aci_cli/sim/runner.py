@@ -295,6 +295,7 @@ def _loop(
         row[COLUMN["segment"]] = segment
         row[COLUMN["interval"]] = label if label is not None else 0
         row[COLUMN["moving"]] = float(moving)
+        row[COLUMN["partner_still"]] = float(out.partner_still)
         row[COLUMN["protective_stop"]] = float(stopped)
         row[COLUMN["controller_ms"]] = (toc - tic) * 1e3
 
@@ -322,7 +323,7 @@ def _loop(
         progress(1.0)
     rows = log[: k + 1]
     timeseries = pd.DataFrame(rows, columns=list(TIMESERIES_COLUMNS))
-    for name in ("segment", "interval", "moving", "protective_stop"):
+    for name in ("segment", "interval", "moving", "partner_still", "protective_stop"):
         timeseries[name] = timeseries[name].fillna(0).astype(int)
     return RunResult(
         timeseries=timeseries,

@@ -27,11 +27,11 @@ class Finding:
 
 
 def _row(stats: pd.DataFrame, metric: str, interval: int | None = None) -> pd.Series:
-    label = stats["interval"].astype(str)
-    want = "" if interval is None else str(interval)
-    rows = stats[(stats["metric"] == metric) & (label == want)]
+    label = pd.to_numeric(stats["interval"], errors="coerce")  # "" or NaN for the whole task
+    at = label.isna() if interval is None else label == interval
+    rows = stats[(stats["metric"] == metric) & at]
     if rows.empty:
-        raise KeyError(f"stats has no row for {metric!r} interval {want or '(whole task)'}")
+        raise KeyError(f"stats has no row for {metric!r} interval {interval or '(whole task)'}")
     return rows.iloc[0]
 
 

@@ -1,0 +1,41 @@
+"""The user study of Section VI on the bag, reduced: the paper's findings come out in direction.
+
+Two virtual subjects, one repetition of each controller, the square of Fig. 8 shortened to
+0.3 m sides (about 10 simulated seconds per trial). Two subjects cannot reach the paper's
+significance levels (the smallest sign-test p over two pairs is 0.5), so the directions are
+asserted here; the full study (`aci study scenarios/user_study_bag.yaml --jobs 2`) gives the p.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pandas as pd
+import pytest
+
+from aci_cli.study.findings import check_findings
+from aci_cli.study.run import STATS, TRIALS, run_study
+
+BAG = Path(__file__).resolve().parents[1] / "scenarios" / "user_study_bag.yaml"
+REDUCED = ["study.subjects=2", "study.repetitions=1"] + [
+    f"human.motion.segments.{i}.distance_m=0.3" for i in range(2, 6)
+]
+
+
+@pytest.fixture(scope="module")
+def study(tmp_path_factory):
+    out = tmp_path_factory.mktemp("bag_study")
+    run_study(BAG, REDUCED, 2, out, progress=False, command=["aci", "study"])
+    return pd.read_csv(out / TRIALS), pd.read_csv(out / STATS)
+
+
+def test_every_trial_completes(study):
+    trials, _ = study
+    assert len(trials) == 4 and trials["completed"].all()
+
+
+@pytest.mark.parametrize("finding", range(11))
+def test_the_papers_finding_holds_in_direction(study, finding):
+    _, stats = study
+    found = check_findings(stats, significance=False)[finding]
+    assert found.holds, f"{found.claim}: {found.detail}"
