@@ -282,27 +282,8 @@ def test_between_sub_movements_the_partner_waits_for_alignment_and_pulls_the_rob
     assert log[-1]["segment"] == 1 and partner.intention.moving
 
 
-def test_partner_gives_up_after_waiting_patience_s_without_a_break(world):
-    cfg = _human().model_copy(update={"patience_s": 1.0})
-    hand0 = np.array([1.0, 0.0, 1.0])
-    source = _source(cfg, hand0)
-    hand = _free_hand(world, cfg, source.at(0.0).hand_pos)
-    partner = Partner(cfg, source, hand)
-    robot_marker = np.array([0.0, 0.0, 1.0])
-
-    def markers():
-        return robot_marker, hand.state()[0]
-
-    _settle(world, partner, markers)
-    log = _run(world, partner, markers, 4.0)
-    first_stall = next(i for i, row in enumerate(log) if row["stalled"])
-    first_give_up = next(i for i, row in enumerate(log) if row["gave_up"])
-    assert (first_give_up - first_stall) * DT == pytest.approx(cfg.patience_s, abs=2 * DT)
-    assert all(row["stalled"] for row in log[first_stall:first_give_up])
-
-
-def _stall_time(world: World, **human) -> tuple[float, np.ndarray]:
-    """When the partner stalls on a robot end that never moves, and where its hand was then."""
+def _against_a_still_robot(world: World, seconds: float, **human) -> tuple[HumanConfig, list[dict]]:
+    """The partner's script with a free hand while the robot's end of the object stays put."""
     cfg = _human().model_copy(update=human)
     hand0 = np.array([1.0, 0.0, 1.0])
     source = _source(cfg, hand0)
@@ -314,7 +295,20 @@ def _stall_time(world: World, **human) -> tuple[float, np.ndarray]:
         return robot_marker, hand.state()[0]
 
     _settle(world, partner, markers)
-    log = _run(world, partner, markers, 3.0)
+    return cfg, _run(world, partner, markers, seconds)
+
+
+def test_partner_gives_up_after_waiting_patience_s_without_a_break(world):
+    cfg, log = _against_a_still_robot(world, 4.0, patience_s=1.0)
+    first_stall = next(i for i, row in enumerate(log) if row["stalled"])
+    first_give_up = next(i for i, row in enumerate(log) if row["gave_up"])
+    assert (first_give_up - first_stall) * DT == pytest.approx(cfg.patience_s, abs=2 * DT)
+    assert all(row["stalled"] for row in log[first_stall:first_give_up])
+
+
+def _stall_time(world: World, **human) -> tuple[float, np.ndarray]:
+    """When the partner stalls on a robot end that never moves, and where its hand was then."""
+    _, log = _against_a_still_robot(world, 3.0, **human)
     row = next(row for row in log if row["stalled"])
     return row["t"], row["hand"]
 

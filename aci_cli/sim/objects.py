@@ -67,6 +67,30 @@ def _relative_frame(com_pos, com_orn, world_pos, world_orn=(0.0, 0.0, 0.0, 1.0))
     return pb.multiplyTransforms(inv_pos, inv_orn, world_pos, world_orn)
 
 
+def weld_to_tool(client: int, robot_attach, body: int, pos, orn) -> int:
+    """A fixed constraint from the tool's link to ``body`` (its base at world pose ``pos, orn``).
+
+    ``getConstraintState`` of it reports, in the world frame, the force ``body`` exerts on the tool.
+    """
+    robot_body, link, com_pos, com_orn = robot_attach
+    parent_pos, parent_orn = _relative_frame(com_pos, com_orn, pos, orn)
+    constraint = pb.createConstraint(
+        robot_body,
+        link,
+        body,
+        -1,
+        pb.JOINT_FIXED,
+        [0, 0, 0],
+        parent_pos,
+        [0, 0, 0],
+        parent_orn,
+        [0, 0, 0, 1],
+        physicsClientId=client,
+    )
+    pb.changeConstraint(constraint, maxForce=1e5, physicsClientId=client)
+    return constraint
+
+
 def _hand_shapes(client: int) -> tuple[int, int]:
     """Collision and visual shapes of the partner's hand (a sphere)."""
     col = pb.createCollisionShape(pb.GEOM_SPHERE, radius=HAND_RADIUS_M, physicsClientId=client)
@@ -174,23 +198,8 @@ class RigidRodObject(SimObject):
         )
         self.bodies = [self.rod]
         self.hand = Hand(client, self.rod, 0)
-        robot_body, link, com_pos, com_orn = robot_attach
-        self._ignore_collisions_with(robot_body)
-        parent_pos, parent_orn = _relative_frame(com_pos, com_orn, centre.tolist(), orn)
-        self.tool_constraint = pb.createConstraint(
-            robot_body,
-            link,
-            self.rod,
-            -1,
-            pb.JOINT_FIXED,
-            [0, 0, 0],
-            parent_pos,
-            [0, 0, 0],
-            parent_orn,
-            [0, 0, 0, 1],
-            physicsClientId=client,
-        )
-        pb.changeConstraint(self.tool_constraint, maxForce=1e5, physicsClientId=client)
+        self._ignore_collisions_with(robot_attach[0])
+        self.tool_constraint = weld_to_tool(client, robot_attach, self.rod, centre.tolist(), orn)
 
     def force_on_tool(self) -> np.ndarray:
         # A fixed constraint reports, in the world frame, the force its child exerts on its parent.

@@ -28,7 +28,7 @@ import pybullet as pb
 
 from ..config import Sheet
 from .manikin import back_to_centre_m, load_manikin
-from .objects import HAND_RGBA, Hand, SimObject, _relative_frame, sag_curve
+from .objects import HAND_RGBA, Hand, SimObject, sag_curve, weld_to_tool
 
 BAR_SECTION_M = 0.03
 ROBOT_BAR_RGBA = [0.8, 0.8, 0.85, 1]
@@ -122,23 +122,8 @@ class SheetObject(SimObject):
         for bar, held in zip((self.robot_bar, hand_bar), self.grips, strict=True):
             for node in held:
                 pb.createSoftBodyAnchor(self.cloth, node, bar, -1, physicsClientId=client)
-        robot_body, link, com_pos, com_orn = robot_attach
         bar_pos, bar_orn = pb.getBasePositionAndOrientation(self.robot_bar, physicsClientId=client)
-        parent_pos, parent_orn = _relative_frame(com_pos, com_orn, bar_pos, bar_orn)
-        self.tool_constraint = pb.createConstraint(
-            robot_body,
-            link,
-            self.robot_bar,
-            -1,
-            pb.JOINT_FIXED,
-            [0, 0, 0],
-            parent_pos,
-            [0, 0, 0],
-            parent_orn,
-            [0, 0, 0, 1],
-            physicsClientId=client,
-        )
-        pb.changeConstraint(self.tool_constraint, maxForce=1e5, physicsClientId=client)
+        self.tool_constraint = weld_to_tool(client, robot_attach, self.robot_bar, bar_pos, bar_orn)
         lowest = nodes[int(np.argmin(nodes[:, 0, 2]))].mean(axis=0)  # the middle of the lowest row
         chord = hand_pos - tool_pos
         self.manikin = load_manikin(
