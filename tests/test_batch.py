@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import importlib.util
 import io
 import json
 import subprocess
@@ -18,8 +17,6 @@ from aci_cli.config import ScenarioError
 ROOT = Path(__file__).resolve().parents[1]
 ROD = ROOT / "scenarios" / "extremities_rigid_rod.yaml"
 ROPE = ROOT / "scenarios" / "extremities_rope.yaml"
-HAVE_RUNNER = importlib.util.find_spec("aci_cli.sim.runner") is not None
-needs_runner = pytest.mark.skipif(not HAVE_RUNNER, reason="aci_cli.sim.runner not there yet")
 SHORT = ["sim.duration_s=1.5"]  # long enough for the partner to start moving
 
 
@@ -73,7 +70,6 @@ def test_tool_travel_is_the_largest_distance_from_the_start():
 # --- real simulations ------------------------------------------------------------------------------
 
 
-@needs_runner
 def test_run_batch_in_processes(tmp_path):
     """Two controllers on two spawned workers: folders, summary, the comparison figure."""
     out = tmp_path / "batch"
@@ -97,7 +93,6 @@ def test_run_batch_in_processes(tmp_path):
     assert (out / "extremities_rigid_rod" / "comparison.png").is_file()
 
 
-@needs_runner
 def test_aci_batch_command_serial(tmp_path):
     """`aci batch` in one process (--jobs 1): exit 0, the table, summary.csv, progress on stderr."""
     out = tmp_path / "b"
@@ -115,7 +110,6 @@ def test_aci_batch_command_serial(tmp_path):
     assert results.is_complete(out / "extremities_rope" / "admittance")
 
 
-@needs_runner
 def test_bench_sim_json(tmp_path):
     proc = subprocess.run(
         [sys.executable, "-m", "aci_cli.cli", "bench", "sim", str(ROD), "--controllers", "aci",

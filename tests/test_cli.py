@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import importlib.util
 import json
 import subprocess
 import sys
@@ -20,8 +19,6 @@ from aci_cli.sim.result import MOCAP_COLUMNS, TIMESERIES_COLUMNS, RunResult
 ROOT = Path(__file__).resolve().parents[1]
 ROD = ROOT / "scenarios" / "extremities_rigid_rod.yaml"
 ROPE = ROOT / "scenarios" / "extremities_rope.yaml"
-HAVE_RUNNER = importlib.util.find_spec("aci_cli.sim.runner") is not None
-needs_runner = pytest.mark.skipif(not HAVE_RUNNER, reason="aci_cli.sim.runner not there yet")
 
 
 def invoke(*args: str | Path):
@@ -206,8 +203,6 @@ FAKE_METRICS = {"completed": True, "completion_time_s": 0.2, "alpha_mean": 0.05,
 @pytest.fixture
 def fake_runner(monkeypatch):
     """Replace the simulation (not the CLI, batch or writer) with a canned result."""
-    if not HAVE_RUNNER:
-        pytest.skip("aci_cli.sim.runner not there yet")
     from aci_cli.analysis import metrics
     from aci_cli.sim import runner
 
@@ -329,7 +324,6 @@ def test_real_process_bad_input_exit_2_no_traceback(tmp_path):
     assert f"error: {bad}: object.colour: unknown key" in proc.stderr
 
 
-@needs_runner
 def test_real_short_run(tmp_path):
     """`aci run` end to end on 3 simulated seconds of the rod with admittance."""
     out = tmp_path / "run"

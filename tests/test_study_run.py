@@ -96,7 +96,8 @@ def test_jobs_2_gives_the_same_trials_csv(serial, tmp_path):
 
 
 def test_a_dask_cluster_gives_the_same_trials_csv(serial, tmp_path):
-    distributed = pytest.importorskip("distributed", reason="the optional extra aci[dask]")
+    import distributed  # the optional extra aci[dask], which `make test` installs
+
     out, _ = serial
     copy = tmp_path / "dask"
     shutil.copytree(out, copy)
@@ -139,7 +140,6 @@ def test_cli_study_bad_input_exits_2(tmp_path):
 
 
 def test_cli_unreachable_scheduler_exits_2(tmp_path, monkeypatch):
-    pytest.importorskip("distributed")
     monkeypatch.setattr(cluster, "CONNECT_TIMEOUT_S", 1.0)
     res = invoke("study", SHORT, "--scheduler", "tcp://127.0.0.1:9", "--out", tmp_path / "z")
     assert res.exit_code == 2 and "Traceback" not in res.output
