@@ -11,7 +11,7 @@ import pytest
 import yaml
 
 from aci_cli.analysis.metrics import compute_metrics, path_deviation, path_waypoints
-from aci_cli.config import Scenario, load
+from aci_cli.config import Scenario, TurnSegment, load
 from aci_cli.sim.result import TIMESERIES_COLUMNS, RunResult
 
 DT = 0.1
@@ -272,3 +272,14 @@ def test_alpha_mean_leaves_out_the_rows_where_the_still_partner_rule_set_it(tmp_
     assert m["alpha_mean"] == pytest.approx((15 * 0.2 + 20 * 0.8) / 35)
     assert m["intervals"][0]["alpha_mean"] == pytest.approx(0.2)
     assert m["mean_force_n"] == pytest.approx(5.0)  # the other metrics keep every moving row
+
+
+def test_path_deviation_is_undefined_for_a_script_that_turns(tmp_path):
+    sc = scenario(tmp_path)
+    turn = {"name": "turn", "kind": "turn", "angle_rad": 1.0, "yaw_rate_rad_s": 0.5}
+    segments = [*sc.human.motion.segments, TurnSegment.model_validate(turn)]
+    motion = sc.human.motion.model_copy(update={"segments": segments})
+    sc = sc.model_copy(update={"human": sc.human.model_copy(update={"motion": motion})})
+    m = compute_metrics(run(), sc)
+    assert m["path_deviation_m"] is None
+    assert m["completed"] is True  # the rest of the metrics are unaffected

@@ -77,7 +77,8 @@ def _distance_to_path(points: np.ndarray, waypoints: np.ndarray) -> np.ndarray:
 
 
 def path_deviation(ts: pd.DataFrame, scenario: Scenario) -> np.ndarray | None:
-    r"""Per row, how far the object is off the intended path [m] (None for a recorded motion).
+    r"""Per row, how far the object is off the intended path [m] (None for a recorded motion, or a
+    script with turns or twists).
 
     The object is the midpoint :math:`c` of its two grasp markers; the intended path is the
     polyline :math:`c_0 + w_j` through the script's waypoints :math:`w_j` (:func:`path_waypoints`)
@@ -87,6 +88,8 @@ def path_deviation(ts: pd.DataFrame, scenario: Scenario) -> np.ndarray | None:
     motion = scenario.human.motion
     if not isinstance(motion, ScriptedMotion) or ts.empty:
         return None
+    if any(seg.kind != "move" for seg in motion.segments):
+        return None  # a torso turn or a twist is not a translation: the path is not a polyline
     centre = 0.5 * (ts.loc[:, list(ROBOT_MARKER)].to_numpy(dtype=float)
                     + ts.loc[:, list(HUMAN_MARKER)].to_numpy(dtype=float))
     return _distance_to_path(centre - centre[0], path_waypoints(motion))

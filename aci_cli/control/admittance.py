@@ -75,7 +75,7 @@ class Admittance:
         f = np.asarray(f, dtype=float)
         if f.shape != (3,):
             raise ValueError(f"force must have shape (3,) (f_x, f_y, f_z in N), got shape {f.shape}")
-        if not np.all(np.isfinite(f)):
+        if not np.isfinite(f).all():
             raise ValueError(f"force must be finite, got {f}")
         self.v_adm = self._a * self.v_adm + self._b * f
         return self.v_adm.copy()

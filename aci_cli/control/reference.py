@@ -40,14 +40,14 @@ def _project_to_so3(R: np.ndarray) -> np.ndarray:
 
 def _position(name: str, value: npt.ArrayLike) -> np.ndarray:
     p = np.asarray(value, dtype=float)
-    if p.shape != (3,) or not np.all(np.isfinite(p)):
+    if p.shape != (3,) or not np.isfinite(p).all():
         raise ValueError(f"{name} must be a finite vector of shape (3,) (x, y, z in m), got {p!r}")
     return p.copy()
 
 
 def _rotation(name: str, value: npt.ArrayLike) -> np.ndarray:
     R = np.asarray(value, dtype=float)
-    if R.shape != (3, 3) or not np.all(np.isfinite(R)):
+    if R.shape != (3, 3) or not np.isfinite(R).all():
         raise ValueError(f"{name} must be a finite 3x3 rotation matrix (world from tool), got {R!r}")
     err = float(np.abs(R.T @ R - np.eye(3)).max())
     if err > _ORTHONORMAL_TOL or np.linalg.det(R) <= 0.0:
@@ -123,7 +123,7 @@ class ReferenceGenerator:
             matrix (3, 3), and the twist :math:`\dot x_d(t_k)` (6,). All copies.
         """
         v_trans = np.asarray(v_trans, dtype=float)
-        if v_trans.shape != (3,) or not np.all(np.isfinite(v_trans)):
+        if v_trans.shape != (3,) or not np.isfinite(v_trans).all():
             raise ValueError(f"v_trans must be a finite vector of shape (3,) in m/s, got {v_trans!r}")
         zeta = float(zeta)
         if not 0.0 <= zeta <= 1.0:
@@ -133,7 +133,7 @@ class ReferenceGenerator:
                 raise ValueError(f"zeta = {zeta} > 0 needs the rotation twist xdot_rot (shape (6,))")
             xdot_rot = np.zeros(6)
         xdot_rot = np.asarray(xdot_rot, dtype=float)
-        if xdot_rot.shape != (6,) or not np.all(np.isfinite(xdot_rot)):
+        if xdot_rot.shape != (6,) or not np.isfinite(xdot_rot).all():
             raise ValueError(f"xdot_rot must be a finite twist [v, omega] of shape (6,), got {xdot_rot!r}")
 
         xdot_trans = np.concatenate([v_trans, np.zeros(3)])

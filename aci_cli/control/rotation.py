@@ -77,7 +77,7 @@ class BodyYaw:
 
     def __post_init__(self) -> None:
         pos = np.array(self.torso_pos, dtype=float)
-        if pos.shape != (3,) or not np.all(np.isfinite(pos)):
+        if pos.shape != (3,) or not np.isfinite(pos).all():
             raise ValueError(f"torso_pos must be a finite vector of shape (3,) in m, got {self.torso_pos!r}")
         for name in ("torso_yaw", "hand_yaw", "torso_yaw_rate"):
             if not math.isfinite(getattr(self, name)):

@@ -58,9 +58,9 @@ class TwistTrackingTask(Task):
         """
         K = np.asarray(K, dtype=float)
         cost = np.asarray(cost, dtype=float)
-        if K.shape != (6,) or not np.all(np.isfinite(K)) or np.any(K < 0.0):
+        if K.shape != (6,) or not np.isfinite(K).all() or np.any(K < 0.0):
             raise TaskDefinitionError(f"{self.__class__.__name__} K must be six finite gains >= 0, got {K!r}")
-        if cost.shape != (6,) or not np.all(np.isfinite(cost)) or np.any(cost < 0.0):
+        if cost.shape != (6,) or not np.isfinite(cost).all() or np.any(cost < 0.0):
             raise TaskDefinitionError(
                 f"{self.__class__.__name__} cost must be six finite values >= 0, got {cost!r}"
             )
@@ -99,7 +99,7 @@ class TwistTrackingTask(Task):
                 "reference must be pos (3,), rot (3, 3), twist (6,); got "
                 f"{pos.shape}, {rot.shape}, {twist.shape}"
             )
-        if not (np.all(np.isfinite(pos)) and np.all(np.isfinite(rot)) and np.all(np.isfinite(twist))):
+        if not (np.isfinite(pos).all() and np.isfinite(rot).all() and np.isfinite(twist).all()):
             raise InvalidTarget("reference contains NaN or inf")
         self._pos_d, self._rot_d, self._twist_d = pos, rot, twist
 

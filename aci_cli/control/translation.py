@@ -17,7 +17,7 @@ def _vec3(name: str, value: npt.ArrayLike) -> np.ndarray:
     v = np.asarray(value, dtype=float)
     if v.shape != (3,):
         raise ValueError(f"{name} must have shape (3,) (x, y, z in m/s), got shape {v.shape}")
-    if not np.all(np.isfinite(v)):
+    if not np.isfinite(v).all():
         raise ValueError(f"{name} must be finite, got {v}")
     return v
 

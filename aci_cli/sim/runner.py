@@ -96,7 +96,7 @@ class Scene:
             ("hand", hand),
             ("object", bodies),
         ):
-            if not np.all(np.isfinite(value)):
+            if not np.isfinite(value).all():
                 raise SimulationError(f"t={t:.3f} s: {name} became NaN or infinite")
         if np.max(np.abs(bodies)) > FAR_AWAY_M or np.max(np.abs(hand)) > FAR_AWAY_M:
             raise SimulationError(f"t={t:.3f} s: a body flew off (more than {FAR_AWAY_M} m from the origin)")
@@ -109,14 +109,13 @@ class Scene:
         self.world.close()
 
 
-def _settle(scene: Scene, wbc: WholeBodyController, steps: int, dt: float) -> tuple[np.ndarray, np.ndarray]:
-    """Hold the robot while the grasp settles; return the mean raw F/T force and arm force at the end."""
-    tool_pos, tool_rot, _, _ = scene.robot.tool_state()
-    zero = np.zeros(6)
+def _settle(scene: Scene, steps: int, dt: float) -> tuple[np.ndarray, np.ndarray]:
+    """Hold the robot (its joint servos at rest) while the grasp settles; return the mean raw F/T
+    force and arm force over the second half."""
+    zero = np.zeros(len(scene.robot.joints))
     raw, arm = [], []
     for k in range(steps):
-        q, _ = scene.robot.joint_state()
-        scene.robot.command(wbc.step(q, tool_pos, tool_rot, zero), dt, q)
+        scene.robot.command(zero, dt)
         scene.step_physics()
         if k >= steps // 2:
             raw.append(scene.object.force_on_tool())
@@ -183,7 +182,7 @@ def run(
     scene = Scene(scenario, gui=gui)
     try:
         wbc = WholeBodyController(scenario.controller.wbc, dt)
-        load_raw, load_arm = _settle(scene, wbc, round(sim.settle_s * sim.control_hz), dt)
+        load_raw, load_arm = _settle(scene, round(sim.settle_s * sim.control_hz), dt)
         tool_pos, tool_rot, _, _ = scene.robot.tool_state()
         ft = FTSensor(scenario.sensors.ft, dt, rng)
         ft.tare(load_raw, tool_rot)
