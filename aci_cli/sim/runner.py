@@ -250,7 +250,7 @@ def _loop(
                 events.append({"t": t, "kind": "protective_stop_end"})
         if stopped:
             qdot = np.zeros_like(qdot)
-            interface.reset(*robot.tool_state()[:2])  # resume from where the stop held the tool
+            interface.reset(tool_pos, tool_rot)  # resume from where the stop held the tool
         robot.command(_limit_base(qdot, safety.base_speed_mps, safety.base_yaw_rate_rad_s), dt, q)
         rotation_event = _rotation_event(t, out, tool_pos, tool_rot)
         if rotation_event is not None:
