@@ -5,9 +5,11 @@ from __future__ import annotations
 from collections import Counter
 from pathlib import Path
 
+import numpy as np
+
 from aci_cli import config
 from aci_cli.study.plan import plan_trials, trial_scenarios
-from aci_cli.study.subjects import draw_subjects
+from aci_cli.study.subjects import TRIAL_PACE_SPREAD, draw_subjects
 
 ROD_STUDY = Path(__file__).resolve().parents[1] / "scenarios" / "user_study_rod.yaml"
 
@@ -53,3 +55,17 @@ def test_trial_scenarios_carry_controller_seed_and_subject():
         assert scenario.sim.seed == trial.seed
         assert scenario.name == f"user_study_rod_{trial.subject}_r{trial.repetition}"
         assert scenario.human.reaction_time_s == by_subject[trial.subject].reaction_time_s
+
+
+def test_a_subjects_repetitions_differ_in_pace_by_a_few_per_cent():
+    study, base = config.load_study(ROD_STUDY, ["study.subjects=2", "study.repetitions=20"])
+    people = draw_subjects(study)
+    trials = plan_trials(study, people)
+    pull = [trial_scenarios(study, base, people, trials, ROD_STUDY) for _ in range(2)]
+    speeds, again = ([sc.human.motion.segments[2].speed_mps for sc in scenarios] for scenarios in pull)
+    assert speeds == again  # drawn from the trial seeds: the same plan gives the same paces
+    first = np.log([v for t, v in zip(trials, speeds, strict=True) if t.subject == people[0].subject])
+    assert len(set(first)) == len(first)  # no two repetitions alike
+    assert 0.5 * TRIAL_PACE_SPREAD < first.std() < 2.0 * TRIAL_PACE_SPREAD
+    subject_speed = base["human"]["motion"]["segments"][2]["speed_mps"] * people[0].speed_scale
+    assert abs(first.mean() - np.log(subject_speed)) < 0.05  # about the subject's own pace

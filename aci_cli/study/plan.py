@@ -10,6 +10,7 @@ randomisation against learning effects.
 
 from __future__ import annotations
 
+import copy
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -18,10 +19,11 @@ import numpy as np
 
 from .. import config
 from ..config import Scenario, StudyConfig
-from .subjects import Subject, grasp_height_m
+from .subjects import TRIAL_PACE_SPREAD, Subject, grasp_height_m, scale_pace
 
 TRIAL_STREAM = 2
 ORDER_STREAM = 3
+PACE_STREAM = 4  # the trial's pace factor is drawn from (trial seed, PACE_STREAM)
 TRIALS_DIR = "trials"
 
 
@@ -60,15 +62,18 @@ def plan_trials(study: StudyConfig, subjects: list[Subject]) -> list[Trial]:
 def trial_scenarios(
     study: StudyConfig, base: dict[str, Any], subjects: list[Subject], trials: list[Trial], source: str | Path
 ) -> list[Scenario]:
-    """The validated scenario of each trial: the subject's partner, the controller, the trial's seed."""
+    """The validated scenario of each trial: the subject's partner at the trial's pace (see
+    ``TRIAL_PACE_SPREAD`` in :mod:`.subjects`), the controller, the trial's seed."""
     per_subject = {
         s.subject: s.apply(base, grasp_height_m(), study.plane_segment, source) for s in subjects
     }
     scenarios = []
     for trial in trials:
-        data = per_subject[trial.subject]
+        data = copy.deepcopy(per_subject[trial.subject])
         data = {**data, "name": f"{base['name']}_{trial.subject}_r{trial.repetition}",
                 "controller": {**data["controller"], "kind": trial.controller},
                 "sim": {**data["sim"], "seed": trial.seed}}
+        pace = float(np.exp(TRIAL_PACE_SPREAD * np.random.default_rng([trial.seed, PACE_STREAM]).normal()))
+        scale_pace(data["human"]["motion"]["segments"], pace)
         scenarios.append(config.validate(data, source))
     return scenarios

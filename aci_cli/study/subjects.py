@@ -33,6 +33,11 @@ Mapping (with h the height, m the mass, bars the population means):
   dynamically similar people move at equal Froude number v^2 / (g L), so the comfortable
   speed grows as sqrt(stature); comfortable walking speed varies by about 10 % between
   people of one size (Bohannon 1997, Age and Ageing 26:15).
+- trial to trial, one subject's pace varies by ``TRIAL_PACE_SPREAD`` (a factor
+  exp(``TRIAL_PACE_SPREAD`` N(0, 1)) per trial, drawn from the trial's seed in
+  :func:`aci_cli.study.plan.trial_scenarios`): self-paced repetitions of one movement vary in
+  duration by a few per cent (coefficient of variation 3-5 %), so a subject's repetitions
+  are not copies of each other.
 - ``reaction_time_s`` ~ N(``REACTION_MEAN_S``, ``REACTION_SD_S``), clipped to
   ``REACTION_RANGE_S``: simple reaction times of young adults, 0.15-0.25 s (Welford 1980,
   Reaction Times; haptic cues on the faster side).
@@ -60,9 +65,19 @@ ELBOW_HEIGHT_RATIO = 0.630
 FEMALE_STRENGTH_RATIO = 0.75
 STRENGTH_MASS_EXPONENT = 2.0 / 3.0
 PACE_SPREAD = 0.10
+TRIAL_PACE_SPREAD = 0.04
 REACTION_MEAN_S, REACTION_SD_S, REACTION_RANGE_S = 0.20, 0.03, (0.12, 0.35)
 MOTION_NOISE_MEDIAN_M, MOTION_NOISE_SPREAD = 0.003, 0.3
 SUBJECT_STREAM = 1  # the subjects' seeds are drawn from (study.seed, SUBJECT_STREAM, i)
+
+
+def scale_pace(segments: list[dict], factor: float) -> None:
+    """Every sub-movement ``factor`` times as fast (in place): its speed up, or its duration down."""
+    for seg in segments:
+        if seg.get("speed_mps") is not None:
+            seg["speed_mps"] = seg["speed_mps"] * factor
+        else:
+            seg["duration_s"] = seg["duration_s"] / factor
 
 
 @dataclass(frozen=True)
@@ -98,11 +113,7 @@ class Subject:
         if motion.get("kind") != "scripted":
             raise ScenarioError(source, "human.motion.kind", "a study needs a scripted motion (its subjects "
                                 "set the pace and the plane height of the path)")
-        for seg in motion["segments"]:
-            if seg.get("speed_mps") is not None:
-                seg["speed_mps"] = seg["speed_mps"] * self.speed_scale
-            else:
-                seg["duration_s"] = seg["duration_s"] / self.speed_scale
+        scale_pace(motion["segments"], self.speed_scale)
         if plane_segment is not None:
             self._set_plane(motion["segments"], grasp_height_m, plane_segment, source)
         return out
