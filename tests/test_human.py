@@ -150,21 +150,28 @@ def test_free_hand_follows_the_script_at_its_pace(world):
         assert np.linalg.norm(row["hand"] - row["x_int"]) < cfg.hand_lag_tolerance_m
 
 
-def test_object_misalignment_stalls_even_with_free_hand(world):
-    cfg = _human()
-    hand0 = np.array([1.0, 0.0, 1.0])
-    source = _source(cfg, hand0)
+STILL_HAND0 = np.array([1.0, 0.0, 1.0])
+
+
+def _against_a_still_robot(world: World, seconds: float, **human) -> tuple[HumanConfig, list[dict]]:
+    """The partner's script with a free hand while the robot's end of the object stays put."""
+    cfg = _human().model_copy(update=human)
+    source = _source(cfg, STILL_HAND0)
     hand = _free_hand(world, cfg, source.at(0.0).hand_pos)
     partner = Partner(cfg, source, hand)
     robot_marker = np.array([0.0, 0.0, 1.0])
 
-    def markers():  # the robot's end of the object stays put while the hand moves
+    def markers():
         return robot_marker, hand.state()[0]
 
     _settle(world, partner, markers)
-    log = _run(world, partner, markers, 3.0)
+    return cfg, _run(world, partner, markers, seconds)
+
+
+def test_object_misalignment_stalls_even_with_free_hand(world):
+    cfg, log = _against_a_still_robot(world, 3.0)
     assert log[-1]["stalled"]
-    moved = np.linalg.norm(log[-1]["hand"] - hand0)
+    moved = np.linalg.norm(log[-1]["hand"] - STILL_HAND0)
     # stopped once the hand had carried the object out of line by the tolerance
     assert cfg.object_lag_tolerance_m * 0.9 < moved < cfg.object_lag_tolerance_m + 0.05
     assert log[-1]["tau"] - log[-200]["tau"] < 1e-3
@@ -280,22 +287,6 @@ def test_between_sub_movements_the_partner_waits_for_alignment_and_pulls_the_rob
     held[0] = path - length  # the robot has come into line
     log = _run(world, partner, markers, 1.0)
     assert log[-1]["segment"] == 1 and partner.intention.moving
-
-
-def _against_a_still_robot(world: World, seconds: float, **human) -> tuple[HumanConfig, list[dict]]:
-    """The partner's script with a free hand while the robot's end of the object stays put."""
-    cfg = _human().model_copy(update=human)
-    hand0 = np.array([1.0, 0.0, 1.0])
-    source = _source(cfg, hand0)
-    hand = _free_hand(world, cfg, source.at(0.0).hand_pos)
-    partner = Partner(cfg, source, hand)
-    robot_marker = np.array([0.0, 0.0, 1.0])
-
-    def markers():
-        return robot_marker, hand.state()[0]
-
-    _settle(world, partner, markers)
-    return cfg, _run(world, partner, markers, seconds)
 
 
 def test_partner_gives_up_after_waiting_patience_s_without_a_break(world):
