@@ -3,7 +3,10 @@
 For each scenario and controller: simulated seconds, wall seconds, real-time factor, the
 controller's median step time, and, in the same process right after, the physics-only wall time
 for the same simulated time and the ratio loop_wall / physics_wall: how far the whole loop is
-from the physics engine's own limit.
+from the physics engine's own limit. Where the loop's wall time went: the physics steps (with
+the partner's arm forces applied at each), the controller (interface and WBC), and the rest
+(building the world and settling the grasp, then each step reading the sensors, the partner's
+script, the safety monitors and the log), as shares of it.
 """
 
 from __future__ import annotations
@@ -30,6 +33,9 @@ COLUMNS = (
     ("physics_wall_s", "physics-only s", "{:.2f}"),
     ("physics_real_time_factor", "physics RTF", "{:.1f}"),
     ("loop_over_physics", "loop/physics", "{:.2f}"),
+    ("physics_share", "physics %", "{:.0%}"),
+    ("controller_share", "ctrl %", "{:.0%}"),
+    ("rest_share", "rest %", "{:.0%}"),
 )
 
 
@@ -78,6 +84,10 @@ def bench_sim(
                 "physics_wall_s": physics_wall,
                 "physics_real_time_factor": _ratio(result.sim_s, physics_wall),
                 "loop_over_physics": _ratio(result.wall_s, physics_wall),
+                "physics_share": _ratio(result.physics_wall_s, result.wall_s),
+                "controller_share": _ratio(result.controller_wall_s, result.wall_s),
+                "rest_share": _ratio(result.wall_s - result.physics_wall_s - result.controller_wall_s,
+                                     result.wall_s),
                 "failure": result.failure,
             }
         )

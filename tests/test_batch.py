@@ -123,3 +123,5 @@ def test_bench_sim_json(tmp_path):
     assert row["real_time_factor"] == pytest.approx(row["sim_s"] / row["wall_s"])
     assert row["loop_over_physics"] == pytest.approx(row["wall_s"] / row["physics_wall_s"])
     assert row["controller_median_ms"] > 0
+    shares = [row["physics_share"], row["controller_share"], row["rest_share"]]
+    assert all(0.0 < x < 1.0 for x in shares) and sum(shares) == pytest.approx(1.0)

@@ -5,18 +5,20 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass
 
+import mink
 import numpy as np
 import pinocchio as pin
 import pytest
 
 from aci_cli.config import WBCGains
 from aci_cli.control.wbc import (
+    POSITION_LIMIT_GAIN,
     WBCError,
     WholeBodyController,
     damping_factor,
     default_wbc_gains,
     manipulability,
-    null_space_projector,
+    null_space_project,
     null_space_scale,
 )
 from aci_cli.robot import kairos
@@ -163,31 +165,33 @@ def test_manipulability_is_sqrt_det_J_JT_and_vanishes_at_singularities(controlle
     assert controller.damping_factor == GAINS.damping_min
 
 
-def test_null_space_projector():
+def test_null_space_project():
     rng = np.random.default_rng(2)
+    eye = np.eye(9)
     for _ in range(10):
         q = kairos.default_configuration() + rng.normal(scale=0.5, size=kairos.N_JOINTS)
         J = tool_jacobian(q)
-        N = null_space_projector(J)
+        N = np.column_stack([null_space_project(J, e) for e in eye])
         assert np.abs(J @ N).max() < 1e-12  # J N = 0
         np.testing.assert_allclose(N @ N, N, atol=1e-12)
         np.testing.assert_allclose(N, N.T, atol=1e-12)
-        np.testing.assert_allclose(N, np.eye(9) - np.linalg.pinv(J) @ J, atol=1e-9)
+        np.testing.assert_allclose(N, eye - np.linalg.pinv(J) @ J, atol=1e-9)
         assert np.trace(N) == pytest.approx(3.0)  # 9 joints - 6 task dimensions
         # Weighting the rows does not change the null space.
-        np.testing.assert_allclose(null_space_projector(np.sqrt(GAINS.W1)[:, None] * J), N, atol=1e-9)
-        # Damped: I - J^T (J J^T + mu I)^-1 J.
+        v = rng.normal(size=9)
+        np.testing.assert_allclose(null_space_project(np.sqrt(GAINS.W1)[:, None] * J, v), N @ v, atol=1e-9)
+        # Damped: the SVD form I - sum_i sigma_i^2 / (sigma_i^2 + mu) v_i v_i^T.
         mu = 0.3
-        N_mu = np.eye(9) - J.T @ np.linalg.solve(J @ J.T + mu * np.eye(6), J)
-        np.testing.assert_allclose(null_space_projector(J, mu), N_mu, atol=1e-10)
-    # At a singularity the exact projector gains the lost direction: rank of J drops to 5.
-    q = kairos.default_configuration()
-    q[WRIST_2] = 0.0
-    J = tool_jacobian(q)
-    J_arm = J[:, kairos.N_BASE :]
-    N_arm = null_space_projector(J_arm)
-    assert np.trace(N_arm) == pytest.approx(1.0)
-    assert np.abs(J_arm @ N_arm).max() < 1e-9
+        _, S, Vt = np.linalg.svd(J, full_matrices=False)
+        N_mu = eye - (Vt.T * (S**2 / (S**2 + mu))) @ Vt
+        np.testing.assert_allclose(null_space_project(J, v, mu), N_mu @ v, atol=1e-10)
+    with pytest.raises(ValueError, match="mu must be >= 0"):
+        null_space_project(J, v, -1.0)
+    # A rank-deficient J has no undamped projection this way; a damped one is smooth and finite.
+    J_low = np.vstack([J[:5], J[4:5]])
+    with pytest.raises(ValueError, match="lost rank"):
+        null_space_project(J_low, v)
+    assert np.isfinite(null_space_project(J_low, v, 1e-3)).all()
 
 
 def test_null_space_scale():
@@ -227,10 +231,23 @@ def test_primary_qp_is_eq_1(controller):
         np.testing.assert_allclose(problem.P, H, rtol=1e-9, atol=1e-9)
         np.testing.assert_allclose(problem.q, c, rtol=1e-9, atol=1e-12)
 
-        # G dq <= h is exactly the velocity and position box (in dq = dt qdot).
+        # The bounds are exactly the velocity and position box (in dq = dt qdot), and the only
+        # constraints.
         lower, upper = controller.velocity_bounds(q)
-        for dq, inside in ((DT * upper, True), (DT * lower, True), (DT * upper * 1.01 + 1e-9, False)):
-            assert np.all(problem.G @ dq <= problem.h + 1e-12) == inside
+        np.testing.assert_array_equal(problem.lb, DT * lower)
+        np.testing.assert_array_equal(problem.ub, DT * upper)
+        assert problem.G is None and problem.A is None
+        # ... and that box is mink's VelocityLimit and ConfigurationLimit.
+        configuration = mink.Configuration(kairos.load_mujoco())
+        configuration.update(q)
+        qdot_max = dict(zip(kairos.JOINTS, kairos.joint_limits()[2], strict=True))
+        limits = [mink.ConfigurationLimit(configuration.model, gain=POSITION_LIMIT_GAIN),
+                  mink.VelocityLimit(configuration.model, qdot_max)]
+        G = np.vstack([lim.compute_qp_inequalities(configuration, DT).G for lim in limits])
+        h = np.hstack([lim.compute_qp_inequalities(configuration, DT).h for lim in limits])
+        for dq, inside in ((DT * upper, True), (DT * lower, True), (DT * upper * 1.01 + 1e-9, False),
+                           (DT * lower * 1.01 - 1e-9, False)):
+            assert np.all(G @ dq <= h + 1e-12) == inside
 
 
 def test_primary_solution_is_the_weighted_damped_least_squares(controller):

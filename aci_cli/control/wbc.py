@@ -22,8 +22,6 @@ from .tracking_task import TwistTrackingTask
 POSITION_LIMIT_GAIN = 0.95
 # Tolerance on |R R^T - I| for a reference rotation matrix.
 ROTATION_TOL = 1e-6
-# Singular values of J below this (relative to the largest) count as zero in J^+ J.
-NULL_SPACE_RCOND = 1e-9
 _EYE3 = np.eye(3)
 
 
@@ -75,35 +73,34 @@ def damping_factor(w: float, damping_min: float, damping_max: float, threshold: 
     return damping_min + (damping_max - damping_min) * r * r
 
 
-def null_space_projector(J: np.ndarray, mu: float = 0.0, rcond: float = NULL_SPACE_RCOND) -> np.ndarray:
-    r"""The projector :math:`N = I - J^+ J` onto the null space of ``J``, optionally damped.
-
-    From the SVD :math:`J = U \Sigma V^T`,
+def null_space_project(J: np.ndarray, v: np.ndarray, mu: float = 0.0) -> np.ndarray:
+    r"""The vector ``v`` projected onto the null space of ``J``: :math:`N v`, :math:`N = I - J^\# J`.
 
     .. math::
 
-        N = I - \sum_i \frac{\sigma_i^2}{\sigma_i^2 + \mu} v_i v_i^T .
+        N v = v - J^T (J J^T + \mu I)^{-1} J v .
 
-    With :math:`\mu = 0` (singular values at most ``rcond`` times the largest count as zero)
-    this is exactly the orthogonal projector :math:`I - J^+ J`: :math:`J N = 0` and
-    :math:`N^2 = N` to machine precision. With :math:`\mu > 0` it is
-    :math:`I - J^\# J` for the damped pseudo-inverse
-    :math:`J^\# = J^T (J J^T + \mu I)^{-1}`: equal to the exact projector along directions with
+    With :math:`\mu = 0` and ``J`` of full row rank, :math:`J^\# = J^T (J J^T)^{-1} = J^+` and
+    :math:`N` is the orthogonal projector :math:`I - J^+ J` (:math:`J N v = 0`). With
+    :math:`\mu > 0` it is the damped projector: equal to the exact one along directions with
     :math:`\sigma_i^2 \gg \mu`, smooth where :math:`\sigma_i \to 0` (the exact projector's
     derivative grows like :math:`1/\sigma_{min}` there, which makes a projected posture task
-    chatter at a singularity).
+    chatter at a singularity). :math:`N` is never formed: one 6x6 solve instead of an SVD.
+
+    Raises:
+        ValueError: ``mu`` < 0, or :math:`J J^T + \mu I` is singular (``J`` loses rank and
+            ``mu`` = 0): then only a damped projection (``mu`` > 0) is defined this way.
     """
-    J = np.asarray(J, dtype=float)
     if mu < 0.0:
         raise ValueError(f"mu must be >= 0, got {mu}")
-    _, S, Vt = np.linalg.svd(J, full_matrices=False)
-    if mu > 0.0:
-        f = S * S / (S * S + mu)
-    else:
-        f = (S > rcond * S[0]).astype(float) if S.size and S[0] > 0.0 else np.zeros_like(S)
-    N = -(Vt.T * f) @ Vt
-    N.flat[:: J.shape[1] + 1] += 1.0
-    return N
+    A = J @ J.T
+    A.flat[:: A.shape[0] + 1] += mu
+    try:
+        return v - J.T @ np.linalg.solve(A, J @ v)
+    except np.linalg.LinAlgError:
+        raise ValueError(
+            f"J J^T + mu I is singular (J of shape {J.shape} lost rank, mu = {mu}): use mu > 0"
+        ) from None
 
 
 def null_space_scale(qdot_1: np.ndarray, d: np.ndarray, lower: np.ndarray, upper: np.ndarray) -> float:
@@ -136,9 +133,11 @@ class WholeBodyController:
 
     where :math:`J` is the world-aligned 6x9 Jacobian of the tool frame (linear rows, then
     angular), :math:`x_d \ominus x = [p_d - p, \log_3(R_d R^T)]`, :math:`K`, :math:`W_1`
-    diagonal, :math:`W_2 = w_2 I`, the velocity limits are the URDF's (mink
-    ``VelocityLimit``) and the position limits mink's ``ConfigurationLimit`` with
-    :math:`\gamma` = :data:`POSITION_LIMIT_GAIN`. mink's variable is
+    diagonal, :math:`W_2 = w_2 I`, the velocity limits are the URDF's and
+    :math:`\gamma` = :data:`POSITION_LIMIT_GAIN` (the bounds of mink's ``VelocityLimit`` and
+    ``ConfigurationLimit``). mink builds the objective (the tracking term as a mink task, the
+    damping term as its Levenberg-Marquardt damping :math:`k^2 w_2`); the limits are one box,
+    :meth:`velocity_bounds`, which qpsolvers hands to daqp as simple bounds. mink's variable is
     :math:`\Delta q = dt\,\dot q`, so the QP is Eq. 1 scaled by :math:`dt^2` (same minimiser).
     The damping factor rises as the arm's manipulability index
     :math:`w = \sqrt{\det(J_a J_a^T)}` (pinocchio, arm columns of :math:`J` only) falls below
@@ -164,7 +163,8 @@ class WholeBodyController:
     Near an arm singularity (:math:`k > k_{min}`) :math:`N` is damped like the primary task,
     :math:`N = I - J^\# J` with :math:`J^\#` the damped pseudo-inverse of the
     :math:`W_1`-weighted Jacobian, damping :math:`\mu = (k^2 - k_{min}^2) w_2`
-    (:func:`null_space_projector`); for :math:`k = k_{min}` it is exactly :math:`I - J^+ J`.
+    (:func:`null_space_project`); for :math:`k = k_{min}` it is exactly :math:`I - J^+ J` (the
+    arm's manipulability is then at least :math:`w_0 > 0`, so :math:`J` has full row rank).
     The exact projector turns quickly near a singularity and makes the posture term chatter.
 
     With :math:`W_{3,base} = 0` the posture pulls the arm back to :math:`q_{def,arm}` while the
@@ -203,18 +203,11 @@ class WholeBodyController:
         mj_model = kairos.load_mujoco()
         self._configuration = mink.Configuration(mj_model)
         self._sqrt_w1 = np.sqrt(np.asarray(gains.W1, dtype=float))
-        self._sqrt_w2 = math.sqrt(gains.W2)
         self._tracking = TwistTrackingTask(
             mj_model, kairos.TOOL_FRAME, K=gains.K, cost=self._sqrt_w1, dt=self.dt
         )
-        self._damping_task = mink.DampingTask(mj_model, cost=gains.damping_min * self._sqrt_w2)
-        self._tasks = [self._tracking, self._damping_task]
-        q_min, q_max, qdot_max = kairos.joint_limits()
-        self._q_min, self._q_max, self._qdot_max = q_min, q_max, qdot_max
-        self._limits = [
-            mink.ConfigurationLimit(mj_model, gain=POSITION_LIMIT_GAIN),
-            mink.VelocityLimit(mj_model, dict(zip(kairos.JOINTS, qdot_max, strict=True))),
-        ]
+        self._tasks = [self._tracking]
+        self._q_min, self._q_max, self._qdot_max = kairos.joint_limits()
 
         # Secondary task constants.
         n, nb = kairos.N_JOINTS, kairos.N_BASE
@@ -300,7 +293,8 @@ class WholeBodyController:
 
         Sets :attr:`manipulability`, :attr:`damping_factor` and :attr:`pose_error`. Its
         objective is :math:`\tfrac12 \Delta q^T H \Delta q + c^T \Delta q` with
-        :math:`H = J^T W_1 J + k^2 W_2`, :math:`c = -dt\,J^T W_1 (\dot x_d + K (x_d \ominus x))`.
+        :math:`H = J^T W_1 J + k^2 W_2`, :math:`c = -dt\,J^T W_1 (\dot x_d + K (x_d \ominus x))`;
+        its bounds ``lb``, ``ub`` are :math:`dt` times :meth:`velocity_bounds`.
         """
         q = self._check_q(q)
         self._tracking.set_reference(*self._check_reference(x_d_pos, x_d_rot, xdot_d))
@@ -310,12 +304,14 @@ class WholeBodyController:
         w = manipulability(J[:, kairos.N_BASE :])
         k = damping_factor(w, g.damping_min, g.damping_max, g.manipulability_threshold)
         self.manipulability, self.damping_factor = w, k
-        self._damping_task.cost[:] = k * self._sqrt_w2
-        # mink: tasks and limits at q.
+        # mink: the tracking task at q; ||k qdot||^2_W2 of Eq. 1 is the LM damping k^2 w2 on H.
         configuration = self._configuration
         configuration.update(q)
         self.pose_error = self._tracking.pose_error(configuration).copy()
-        return mink.build_ik(configuration, self._tasks, self.dt, damping=0.0, limits=self._limits)
+        problem = mink.build_ik(configuration, self._tasks, self.dt, damping=k * k * g.W2, limits=[])
+        lower, upper = self.velocity_bounds(q)
+        problem.lb, problem.ub = self.dt * lower, self.dt * upper
+        return problem
 
     def step(self, q: np.ndarray, x_d_pos: np.ndarray, x_d_rot: np.ndarray, xdot_d: np.ndarray) -> np.ndarray:
         """Desired joint velocities for one control period.
@@ -351,7 +347,7 @@ class WholeBodyController:
                 else f"q = {q.tolist()} is within its limits"
             )
             raise WBCError(f"primary-task QP (daqp) found no solution: {reason}")
-        lower, upper = self.velocity_bounds(q)
+        lower, upper = problem.lb / self.dt, problem.ub / self.dt
         # The QP satisfies the bounds up to the solver's tolerance; clip that residue away.
         qdot_1 = np.clip(result.x / self.dt, lower, upper)
         self.qdot_primary = qdot_1
@@ -367,7 +363,7 @@ class WholeBodyController:
         J = pin.getFrameJacobian(
             self._pin_model, self._pin_data, self._tool_id, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
         )
-        d = null_space_projector(self._sqrt_w1[:, None] * J, mu) @ qdot_2
+        d = null_space_project(self._sqrt_w1[:, None] * J, qdot_2, mu)
         s = null_space_scale(qdot_1, d, lower, upper)
         self.null_space_scale = s
         return qdot_1 + s * d
