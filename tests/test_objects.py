@@ -227,7 +227,8 @@ def test_objects_attach_at_the_robot_tool(world, cfg):
     # hold the hand up (its weight carried), the robot holds its pose: the grasp stays at the tool
     weight = np.array([0.0, 0.0, 1.0 * G])
     for _ in range(300):
-        robot.command(np.zeros(len(robot.joints)), 1e-3)
+        robot.command(np.zeros(len(robot.joints)))
+        robot.servo(world.dt)
         obj.hand.push(weight, np.zeros(3))
         world.step()
     tool_now = robot.tool_state()[0]

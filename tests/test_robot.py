@@ -2,9 +2,10 @@
 
 import numpy as np
 import pybullet as pb
+import pytest
 
 from aci_cli.robot.kairos import TOOL_FRAME, default_configuration, load_pinocchio
-from aci_cli.sim.robot import SimRobot
+from aci_cli.sim.robot import MAX_SERVO_LAG, SimRobot
 from aci_cli.sim.world import World
 
 TOL = 1e-6  # PyBullet keeps its URDF link frames in single precision (measured: 1.2e-7)
@@ -27,9 +28,10 @@ def test_tool_state_is_pybullets_link_state():
         robot = SimRobot(world.client, default_configuration())
         qdot = np.array([0.2, -0.1, 0.3, 0.4, -0.3, 0.5, -0.6, 0.4, 0.7])
         for k in range(300):
-            robot.command(qdot * np.cos(0.02 * k), 0.002)
-            world.step()
-            world.step()
+            robot.command(qdot * np.cos(0.02 * k))
+            for _ in range(2):
+                robot.servo(world.dt)
+                world.step()
             if k % 50 == 49:
                 q, qd = robot.joint_state()
                 assert np.abs(qd).max() > 0.05  # moving, so the twist is tested too
@@ -37,3 +39,33 @@ def test_tool_state_is_pybullets_link_state():
                     np.testing.assert_allclose(mine, theirs, rtol=0, atol=TOL)
                 # Reading the joint state itself gives the same.
                 np.testing.assert_array_equal(robot.tool_state()[0], robot.tool_state(q, qd)[0])
+
+
+@pytest.mark.parametrize("substeps", [2, 4])
+def test_a_commanded_velocity_is_held_over_the_control_period(substeps):
+    """Like speedj: no ripple at the control rate, whatever the number of physics steps per period
+    (a servo reference set once per period to its end point gave 4 % to 22 % ripple)."""
+    with World(1000.0) as world:
+        robot = SimRobot(world.client, default_configuration())
+        qdot = np.array([0.15, -0.1, 0.2, 0.3, -0.3, 0.4, -0.5, 0.4, 0.6])
+        velocities = []
+        for k in range(400 // substeps):
+            robot.command(qdot)
+            for _ in range(substeps):
+                robot.servo(world.dt)
+                world.step()
+                if k >= 200 // substeps:
+                    velocities.append(robot.joint_state()[1])
+        velocities = np.array(velocities)
+        np.testing.assert_allclose(velocities.mean(axis=0), qdot, rtol=1e-3)
+        assert (velocities.std(axis=0) / np.abs(qdot)).max() < 1e-3
+
+
+def test_a_blocked_joint_does_not_wind_up():
+    """The reference is pulled back to within MAX_SERVO_LAG of the joint at each command."""
+    with World(1000.0) as world:
+        robot = SimRobot(world.client, default_configuration())
+        robot.q_ref = robot.q_ref + 1.0  # as if the joints had been held back for a long time
+        q, _ = robot.joint_state()
+        robot.command(np.zeros(len(robot.joints)), q)
+        assert np.abs(robot.q_ref - q).max() == pytest.approx(MAX_SERVO_LAG)

@@ -20,13 +20,19 @@ MAX_SERVO_LAG = 0.002  # [rad or m] the integrated reference never leads the joi
 
 
 class SimRobot:
-    """Velocity-driven Kairos: ``command(qdot, dt)`` holds until the next call.
+    """Velocity-driven Kairos: ``command(qdot)`` holds until the next call; ``servo(h)`` runs the
+    joint servos for one physics step of ``h`` seconds, before each ``stepSimulation``.
 
     Like a real arm's velocity interface (UR speedj), each joint servo tracks the integral
     q_ref of the commanded velocity together with the velocity itself; PyBullet's plain
     VELOCITY_CONTROL motor drifts under load (measured: 0.1 rad/s on wrist 1 for 7.5 N m),
-    which would make the rigid grasp compliant. q_ref is kept within MAX_SERVO_LAG of the
-    joint so that a blocked joint does not wind up.
+    which would make the rigid grasp compliant. q_ref advances at every physics step, so a
+    commanded velocity is held constant over the control period. (Setting q_ref once per
+    period, to where the joint should be at its end, makes the servo lead and then coast:
+    measured, a ripple at the control rate of 4 % of the commanded base velocity at 500 Hz and
+    6 % at 250 Hz, 12 % and 22 % on the shoulder; through a rigid rod it shook the partner's
+    hand, and the outcome of a co-carry depended on the control rate.) At each command q_ref is
+    brought back within MAX_SERVO_LAG of the joint so that a blocked joint does not wind up.
     """
 
     def __init__(self, client: int, q0: np.ndarray):
@@ -49,19 +55,26 @@ class SimRobot:
         self.q_ref = np.asarray(q0, float).copy()
         n = len(JOINTS)
         self._gains = ([POSITION_GAIN] * n, [VELOCITY_GAIN] * n)
-        self.command(np.zeros(n), 0.0)
+        self.command(np.zeros(n))
+        self.servo(0.0)
 
-    def command(self, qdot: np.ndarray, dt: float, q: np.ndarray | None = None) -> None:
+    def command(self, qdot: np.ndarray, q: np.ndarray | None = None) -> None:
         """Hold ``qdot`` until the next call; ``q`` is the joint state if already read this step."""
         if q is None:
             q, _ = self.joint_state()
-        self.q_ref = np.clip(self.q_ref + qdot * dt, q - MAX_SERVO_LAG, q + MAX_SERVO_LAG)
+        self.q_ref = np.clip(self.q_ref, q - MAX_SERVO_LAG, q + MAX_SERVO_LAG)
+        self.qdot = np.array(qdot, dtype=float)
+        self._qdot_list = self.qdot.tolist()
+
+    def servo(self, h: float) -> None:
+        """The joint servos over the next physics step of ``h`` [s]: q_ref advances by qdot h."""
+        self.q_ref += self.qdot * h
         pb.setJointMotorControlArray(
             self.body,
             self.joints,
             pb.POSITION_CONTROL,
             targetPositions=self.q_ref.tolist(),
-            targetVelocities=qdot.tolist(),
+            targetVelocities=self._qdot_list,
             forces=self._effort,
             positionGains=self._gains[0],
             velocityGains=self._gains[1],

@@ -80,7 +80,9 @@ class Scene:
         return ScriptedSource(motion, torso_pos0, torso_yaw0, np.array(self.scenario.human.torso_to_hand_m))
 
     def step_physics(self) -> None:
+        h = self.world.dt
         for _ in range(self.scenario.sim.substeps):
+            self.robot.servo(h)
             self.partner.apply_forces()
             self.object.apply_forces()
             self.world.step()
@@ -109,13 +111,13 @@ class Scene:
         self.world.close()
 
 
-def _settle(scene: Scene, steps: int, dt: float) -> tuple[np.ndarray, np.ndarray]:
+def _settle(scene: Scene, steps: int) -> tuple[np.ndarray, np.ndarray]:
     """Hold the robot (its joint servos at rest) while the grasp settles; return the mean raw F/T
     force and arm force over the second half."""
     zero = np.zeros(len(scene.robot.joints))
     raw, arm = [], []
     for k in range(steps):
-        scene.robot.command(zero, dt)
+        scene.robot.command(zero)
         scene.step_physics()
         if k >= steps // 2:
             raw.append(scene.object.force_on_tool())
@@ -182,7 +184,7 @@ def run(
     scene = Scene(scenario, gui=gui)
     try:
         wbc = WholeBodyController(scenario.controller.wbc, dt)
-        load_raw, load_arm = _settle(scene, round(sim.settle_s * sim.control_hz), dt)
+        load_raw, load_arm = _settle(scene, round(sim.settle_s * sim.control_hz))
         tool_pos, tool_rot, _, _ = scene.robot.tool_state()
         ft = FTSensor(scenario.sensors.ft, dt, rng)
         ft.tare(load_raw, tool_rot)
@@ -251,7 +253,7 @@ def _loop(
         if stopped:
             qdot = np.zeros_like(qdot)
             interface.reset(tool_pos, tool_rot)  # resume from where the stop held the tool
-        robot.command(_limit_base(qdot, safety.base_speed_mps, safety.base_yaw_rate_rad_s), dt, q)
+        robot.command(_limit_base(qdot, safety.base_speed_mps, safety.base_yaw_rate_rad_s), q)
         rotation_event = _rotation_event(t, out, tool_pos, tool_rot)
         if rotation_event is not None:
             events.append(rotation_event)
