@@ -18,8 +18,8 @@ SCENARIOS = Path(__file__).resolve().parents[1] / "scenarios"
 
 
 @cache
-def outcome(scenario: str, controller: str) -> dict:
-    sc = load(SCENARIOS / f"extremities_{scenario}.yaml", [f"controller.kind={controller}"])
+def outcome(scenario: str, controller: str, *overrides: str) -> dict:
+    sc = load(SCENARIOS / f"extremities_{scenario}.yaml", [f"controller.kind={controller}", *overrides])
     result = run(sc)
     assert result.failure is None, result.failure
     metrics = compute_metrics(result, sc)
@@ -34,6 +34,17 @@ def test_rigid_rod_admittance_completes():
     m = outcome("rigid_rod", "admittance")
     assert m["completed"]
     assert m["travel_m"] > 0.4
+
+
+def test_rigid_rod_admittance_does_not_depend_on_the_control_rate():
+    """At 250 Hz as at 500 Hz: the same completion and forces (a servo that rippled at the control
+    rate took 41 s instead of 31 s at 250 Hz, with a 1 Hz oscillation of 53 N peak)."""
+    m500 = outcome("rigid_rod", "admittance")
+    m250 = outcome("rigid_rod", "admittance", "sim.control_hz=250")
+    assert m250["completed"]
+    assert abs(m250["completion_time_s"] - m500["completion_time_s"]) < 0.02 * m500["completion_time_s"]
+    assert abs(m250["peak_force_n"] - m500["peak_force_n"]) < 0.2 * m500["peak_force_n"]
+    assert abs(m250["mean_force_n"] - m500["mean_force_n"]) < 0.2 * m500["mean_force_n"]
 
 
 def test_rigid_rod_teleop_fails_with_the_partner_straining():
