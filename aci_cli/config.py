@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import copy
 import math
+import re
 from pathlib import Path
 from typing import Annotated, Any, Literal
 
@@ -66,7 +67,11 @@ class RigidRod(Strict):
 
 
 class Rope(Strict):
-    """A chain of links: no force while slack, pulls when taut, never pushes."""
+    """A chain of links: no force while slack, pulls when taut, never pushes.
+
+    Taut, its fibres stretch: a tension ``axial_rigidity_n / length_m`` (EA / L) times the
+    stretch plus ``axial_damping_n_s_m`` times its rate, between the grasps.
+    """
 
     kind: Literal["rope"]
     length_m: PositiveFloat = 1.3
@@ -74,10 +79,29 @@ class Rope(Strict):
     slack_m: NonNegativeFloat = 0.3
     links: Annotated[int, StrictInput(), Field(ge=20)] = 24
     radius_m: PositiveFloat = 0.006
+    axial_rigidity_n: PositiveFloat = 50000.0  # EA of a 6 mm polyester braid: ~2.5 % stretch at 1.4 kN
+    axial_damping_n_s_m: NonNegativeFloat = 100.0
 
     @property
     def grasp_distance_m(self) -> float:
         return self.length_m - self.slack_m
+
+    def unstable_spring(self, physics_hz: float, hand_mass_kg: float) -> tuple[str, str] | None:
+        """The taut rope's spring-damper too stiff for an explicit physics step, as (key, reason).
+
+        It moves the partner's hand (mass m): with a = (EA/L) dt^2 / m and b = c dt / m the
+        semi-implicit Euler step is stable for a < 4 - 2b; we ask a + b <= 2 as the margin.
+        """
+        dt = 1.0 / physics_hz
+        a = self.axial_rigidity_n / self.length_m * dt**2 / hand_mass_kg
+        b = self.axial_damping_n_s_m * dt / hand_mass_kg
+        if a + b <= 2.0:
+            return None
+        return "axial_rigidity_n", (
+            f"too stiff or too damped for the {physics_hz:g} Hz physics step with a {hand_mass_kg:g} kg "
+            f"hand ((EA/L) dt^2/m + c dt/m = {a + b:.2f}, must be <= 2): lower it or axial_damping_n_s_m, "
+            "or raise sim.physics_hz or human.hand_mass_kg"
+        )
 
     @model_validator(mode="after")
     def _slack_shorter_than_rope(self) -> Rope:
@@ -502,11 +526,14 @@ class Scenario(Strict):
     sim: SimConfig
 
     @model_validator(mode="after")
-    def _bag_springs_stable(self) -> Scenario:
+    def _object_springs_stable(self) -> Scenario:
+        found = None
         if isinstance(self.object, Bag):
             found = self.object.unstable_spring(self.sim.physics_hz)
-            if found:
-                raise ValueError(f"object.{found[0]}: {found[1]}")
+        elif isinstance(self.object, Rope):
+            found = self.object.unstable_spring(self.sim.physics_hz, self.human.hand_mass_kg)
+        if found:
+            raise ValueError(f"object.{found[0]}: {found[1]}")
         return self
 
 
@@ -531,6 +558,13 @@ class _UniqueKeyLoader(yaml.SafeLoader):
 
 _UniqueKeyLoader.add_constructor(
     yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _UniqueKeyLoader.construct_mapping
+)
+# YAML 1.1 reads 5e4 and 2.5e6 as strings (its floats need a dot and a signed exponent); a
+# researcher writing a stiffness means the number.
+_UniqueKeyLoader.add_implicit_resolver(
+    "tag:yaml.org,2002:float",
+    re.compile(r"^[-+]?(?:[0-9][0-9_]*)(?:\.[0-9_]*)?[eE][-+]?[0-9]+$"),
+    list("-+0123456789"),
 )
 
 # Top-level block that ``aci run`` writes into a run's scenario.yaml (seed, versions, command
@@ -581,7 +615,7 @@ def apply_override(data: dict[str, Any], assignment: str, source: str = "--set")
     if not key or any(not part for part in key.split(".")):
         raise ScenarioError(source, key, "empty key path")
     try:
-        value = yaml.safe_load(raw)
+        value = yaml.load(raw, Loader=_UniqueKeyLoader)  # noqa: S506 - a SafeLoader subclass
     except yaml.YAMLError as exc:
         raise ScenarioError(source, key, f"value {raw!r} is not valid YAML: {exc}") from None
     node: Any = data

@@ -90,6 +90,15 @@ def test_set_scalar():
     assert (s.object.length_m, s.sim.seed, s.controller.kind) == (1.2, 3, "teleop")
 
 
+def test_exponent_floats_are_numbers_in_files_and_set(tmp_path):
+    """YAML 1.1 reads 5e4 as a string; a scenario means the number."""
+    sc = config.load(ROPE, ["object.axial_rigidity_n=2.5e4"])
+    assert sc.object.axial_rigidity_n == 25000.0
+    text = ROPE.read_text().replace("kind: rope", "kind: rope\n  axial_rigidity_n: 4e4", 1)
+    assert config.load(write(tmp_path, text)).object.axial_rigidity_n == 40000.0
+    assert config.load(ROPE, ["sim.seed=3"]).sim.seed == 3  # integers stay integers
+
+
 def test_set_list_value():
     s = config.load(ROD, ["controller.admittance.damping=[40,40,40]"])
     assert s.controller.admittance.damping == (40.0, 40.0, 40.0)
@@ -189,6 +198,13 @@ def test_rope_slack_not_shorter_than_length_is_rejected():
     for slack in ("1.3", "2.0"):
         e = error(ROPE, [f"object.slack_m={slack}"])
         assert e.key == "object" and "slack_m" in e.reason and "length_m" in e.reason
+
+
+def test_a_rope_too_stiff_for_the_physics_step_is_rejected():
+    # (EA / L) dt^2 / m = 2.5e6 / 1.3 * 1e-6 / 1 kg = 1.92, plus c dt / m = 0.1: over 2
+    e = error(ROPE, ["object.axial_rigidity_n=2.5e6"])
+    assert "object.axial_rigidity_n: too stiff" in str(e) and "sim.physics_hz" in str(e)
+    config.load(ROPE, ["object.axial_rigidity_n=2.5e6", "human.hand_mass_kg=2.0"])  # a heavier hand: 1.01
 
 
 def test_segment_with_both_speed_and_duration_is_rejected():

@@ -36,6 +36,7 @@ def _mean_force(world: World, obj, steps: int, each_step=None) -> np.ndarray:
     for _ in range(steps):
         if each_step is not None:
             each_step()
+        obj.apply_forces()
         world.step()
         forces.append(obj.force_on_tool())
     return np.mean(forces[-steps // 4:], axis=0)
@@ -58,6 +59,7 @@ class HeldRope:
         for a in np.linspace(0.0, 1.0, steps):
             pb.changeConstraint(self.hold, (start + (target - start) * a).tolist(), maxForce=1e4,
                                 physicsClientId=self.world.client)
+            self.obj.apply_forces()
             self.world.step()
             forces.append(self.obj.force_on_tool())
         self.target = target.copy()
@@ -138,6 +140,35 @@ def test_rope_taut_pull_in_another_direction(world):
     assert direction @ (target - TOOL) / np.linalg.norm(target - TOOL) > 0.98
 
 
+def test_taut_rope_holds_a_steady_pull_against_the_robot():
+    """The partner pulls the hand away with a steady force, the robot holds: the rope stretches by
+    T / (EA / L) and the tool feels the pull (the chain of light links alone crept 35 cm at 10 N)."""
+    with World(1000.0) as world:
+        robot = SimRobot(world.client, default_configuration())
+        tool = robot.tool_state()[0]
+        u = np.array([1.0, 0.0, 0.0])
+        obj = build_object(world.client, ROPE, robot.attach_point(), tool, tool + u * ROPE.grasp_distance_m,
+                           0.0, 1.0)
+        k = ROPE.axial_rigidity_n / ROPE.length_m
+        zero = np.zeros(len(robot.joints))
+        for pull in (10.0, 40.0, 60.0):
+            readings, stretch = [], []
+            for step in range(1500):
+                robot.command(zero)
+                robot.servo(world.dt)
+                hand = obj.hand.state()[0]
+                obj.hand.push(np.array([0.0, 0.0, G]) + pull * u, np.zeros(3), hand)
+                obj.apply_forces()
+                world.step()
+                if step >= 1000:
+                    readings.append(obj.force_on_tool() @ u)
+                    grasps = obj.hand.state()[0] - robot.tool_state()[0]
+                    stretch.append(np.linalg.norm(grasps) - ROPE.length_m)
+            assert np.mean(readings) == pytest.approx(pull, rel=0.03)
+            assert np.mean(stretch) == pytest.approx(pull / k, abs=5e-4)
+            assert obj.tension == pytest.approx(pull, rel=0.05)
+
+
 def _first_link_axis(obj: RopeObject) -> np.ndarray:
     """Unit vector along the rope's first link, from the tool outward."""
     orn = pb.getBasePositionAndOrientation(obj.bodies[0], physicsClientId=obj.client)[1]
@@ -155,6 +186,7 @@ def test_rope_never_pushes(world):
         for a in np.linspace(0.0, 1.0, 400):  # push the hand toward the tool, step by step
             pb.changeConstraint(rope.hold, (start + (target - start) * a).tolist(), maxForce=1e4,
                                 physicsClientId=world.client)
+            rope.obj.apply_forces()
             world.step()
             f = rope.obj.force_on_tool()
             along.append(f @ _first_link_axis(rope.obj))
@@ -230,6 +262,7 @@ def test_objects_attach_at_the_robot_tool(world, cfg):
         robot.command(np.zeros(len(robot.joints)))
         robot.servo(world.dt)
         obj.hand.push(weight, np.zeros(3))
+        obj.apply_forces()
         world.step()
     tool_now = robot.tool_state()[0]
     np.testing.assert_allclose(obj.markers()[0], tool_now, atol=5e-3)

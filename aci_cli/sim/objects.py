@@ -5,7 +5,11 @@
   torsion stiffness), hung with its slack as a sag between the grasps: it transmits
   no force while slack, pulls when taut and never pushes. The capsules are plain rigid
   bodies (maximal coordinates): Bullet solves their point-to-point constraints more
-  cheaply than those between one-body multibodies.
+  cheaply than those between one-body multibodies. Taut, the tension is the fibres'
+  stretch, a spring-damper between the grasps (``Rope.axial_rigidity_n``): Bullet's chain
+  alone does not hold a pull once it is tied to the robot (measured: 2 g links between a
+  1 kg hand and the robot, pulled with a steady 10 N, crept 35 cm past the rope's length,
+  whatever the solver iterations; tied to a static anchor, 1 cm).
 - ``bag``: ``bag.BagObject``, taut when pulled, soft when pushed or bent, in a soft hand.
 - ``sheet`` (``sheet.py``): a cloth between two grip bars carrying a manikin; it needs a
   deformable world (``needs_deformable_world``).
@@ -28,6 +32,18 @@ HAND_RADIUS_M = 0.045
 HAND_RGBA = [0.9, 0.75, 0.6, 1]
 
 
+def body_state(client: int, body: int, link: int = -1) -> tuple[np.ndarray, tuple, np.ndarray, np.ndarray]:
+    """Centre-of-mass position, orientation quaternion, linear and angular velocity (world) of a
+    body's base (``link`` -1) or link."""
+    if link < 0:
+        pos, orn = pb.getBasePositionAndOrientation(body, physicsClientId=client)
+        lin, ang = pb.getBaseVelocity(body, physicsClientId=client)
+    else:
+        st = pb.getLinkState(body, link, computeLinkVelocity=1, physicsClientId=client)
+        pos, orn, lin, ang = st[0], st[1], st[6], st[7]
+    return np.array(pos), orn, np.array(lin), np.array(ang)
+
+
 @dataclass(frozen=True)
 class Hand:
     """The partner's hand: a body, or a link of the object's multibody (link -1 is a base)."""
@@ -38,13 +54,7 @@ class Hand:
 
     def state(self) -> tuple[np.ndarray, tuple, np.ndarray, np.ndarray]:
         """Position, orientation quaternion, linear and angular velocity (world)."""
-        if self.link < 0:
-            pos, orn = pb.getBasePositionAndOrientation(self.body, physicsClientId=self.client)
-            lin, ang = pb.getBaseVelocity(self.body, physicsClientId=self.client)
-        else:
-            st = pb.getLinkState(self.body, self.link, computeLinkVelocity=1, physicsClientId=self.client)
-            pos, orn, lin, ang = st[0], st[1], st[6], st[7]
-        return np.array(pos), orn, np.array(lin), np.array(ang)
+        return body_state(self.client, self.body, self.link)
 
     def push(self, force: np.ndarray, torque: np.ndarray, pos: np.ndarray | None = None) -> None:
         """Apply a force at the hand's centre and a torque, world frame, for the next physics step.
@@ -331,10 +341,38 @@ class RopeObject(SimObject):
         )
         for cid in (self.tool_constraint, self.hand_constraint):
             pb.changeConstraint(cid, maxForce=1e4, physicsClientId=client)
+        self._robot_link = (robot_body, link, np.asarray(tool_local))
+        self._length = cfg.length_m
+        self._k, self._c = cfg.axial_rigidity_n / cfg.length_m, cfg.axial_damping_n_s_m
+        self.tension = 0.0  # [N] the fibres' pull between the grasps, at the last physics step
+        self._pull = np.zeros(3)  # the same as a force on the tool
+
+    def apply_forces(self) -> None:
+        r"""The taut rope's tension between the grasps, :math:`T = \max(0, k (d - L) + c \dot d)` for
+        :math:`d > L`, with :math:`k = EA / L`: on the tool toward the hand, on the hand toward the tool."""
+        body, link, tool_local = self._robot_link
+        com, orn, v_com, omega = body_state(self.client, body, link)
+        R = np.array(pb.getMatrixFromQuaternion(orn)).reshape(3, 3)
+        arm = R @ tool_local
+        tool, v_tool = com + arm, v_com + np.cross(omega, arm)
+        hand, _, v_hand, _ = self.hand.state()
+        chord = hand - tool
+        d = float(np.linalg.norm(chord))
+        if d <= self._length:
+            self.tension = 0.0
+            self._pull = np.zeros(3)
+            return
+        u = chord / d
+        self.tension = max(0.0, self._k * (d - self._length) + self._c * float((v_hand - v_tool) @ u))
+        self._pull = self.tension * u
+        pb.applyExternalForce(body, link, self._pull.tolist(), tool.tolist(), pb.WORLD_FRAME,
+                              physicsClientId=self.client)
+        self.hand.push(-self._pull, np.zeros(3), hand)
 
     def force_on_tool(self) -> np.ndarray:
         # A point-to-point constraint reports the force on its child; the tool is the parent.
-        return -np.array(pb.getConstraintState(self.tool_constraint, physicsClientId=self.client)[:3])
+        chain = -np.array(pb.getConstraintState(self.tool_constraint, physicsClientId=self.client)[:3])
+        return chain + self._pull
 
     def _end(self, body: int, sign: float) -> np.ndarray:
         pos, orn = pb.getBasePositionAndOrientation(body, physicsClientId=self.client)
