@@ -20,6 +20,7 @@ ideal F/T sensor between tool and object reads.
 
 from __future__ import annotations
 
+import math
 from abc import ABC, abstractmethod
 from dataclasses import dataclass
 
@@ -30,6 +31,9 @@ from ..config import Bag, RigidRod, Rope, Sheet
 
 HAND_RADIUS_M = 0.045
 HAND_RGBA = [0.9, 0.75, 0.6, 1]
+_IDENTITY = (0.0, 0.0, 0.0, 1.0)
+_ZERO3 = np.zeros(3)
+_ZERO3.flags.writeable = False
 
 
 def body_state(client: int, body: int, link: int = -1) -> tuple[np.ndarray, tuple, np.ndarray, np.ndarray]:
@@ -341,28 +345,28 @@ class RopeObject(SimObject):
         )
         for cid in (self.tool_constraint, self.hand_constraint):
             pb.changeConstraint(cid, maxForce=1e4, physicsClientId=client)
-        self._robot_link = (robot_body, link, np.asarray(tool_local))
+        self._robot_link = (robot_body, link, tool_local)
         self._length = cfg.length_m
         self._k, self._c = cfg.axial_rigidity_n / cfg.length_m, cfg.axial_damping_n_s_m
         self.tension = 0.0  # [N] the fibres' pull between the grasps, at the last physics step
-        self._pull = np.zeros(3)  # the same as a force on the tool
+        self._pull = _ZERO3  # the same as a force on the tool
 
     def apply_forces(self) -> None:
         r"""The taut rope's tension between the grasps, :math:`T = \max(0, k (d - L) + c \dot d)` for
         :math:`d > L`, with :math:`k = EA / L`: on the tool toward the hand, on the hand toward the tool."""
+        client = self.client
         body, link, tool_local = self._robot_link
-        com, orn, v_com, omega = body_state(self.client, body, link)
-        R = np.array(pb.getMatrixFromQuaternion(orn)).reshape(3, 3)
-        arm = R @ tool_local
-        tool, v_tool = com + arm, v_com + np.cross(omega, arm)
+        com, orn, v_com, omega = body_state(client, body, link)
+        tool = pb.multiplyTransforms(com.tolist(), orn, tool_local, _IDENTITY, physicsClientId=client)[0]
         hand, _, v_hand, _ = self.hand.state()
-        chord = hand - tool
-        d = float(np.linalg.norm(chord))
-        if d <= self._length:
+        d = math.dist(tool, hand)
+        if d <= self._length:  # slack: the common case, kept cheap (it runs at the physics rate)
             self.tension = 0.0
-            self._pull = np.zeros(3)
+            self._pull = _ZERO3
             return
-        u = chord / d
+        tool = np.array(tool)
+        v_tool = v_com + np.cross(omega, tool - com)
+        u = (hand - tool) / d
         self.tension = max(0.0, self._k * (d - self._length) + self._c * float((v_hand - v_tool) @ u))
         self._pull = self.tension * u
         pb.applyExternalForce(body, link, self._pull.tolist(), tool.tolist(), pb.WORLD_FRAME,
