@@ -247,6 +247,11 @@ def run(
     from aci_cli.batch import ProgressBar, parse_controllers, run_one
 
     with _guard(), _video_recorder(video, video_fps) as recorder:
+        if gui:
+            from aci_cli.sim.world import display_problem
+
+            if problem := display_problem():
+                raise ScenarioError("--gui", "", problem)
         overrides = list(set_ or [])
         if controller is not None:
             (controller,) = parse_controllers([controller], source="--controller")

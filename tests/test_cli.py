@@ -150,6 +150,16 @@ def test_run_unknown_controller_exits_2(no_simulation):
     no_traceback(res)
 
 
+def test_run_gui_without_a_display_exits_2(no_simulation, monkeypatch):
+    """PyBullet's GUI would end the process itself ("cannot connect to X server", exit 1)."""
+    monkeypatch.delenv("DISPLAY", raising=False)
+    monkeypatch.setattr(sys, "platform", "linux")
+    res = invoke("run", ROD, "--gui")
+    assert res.exit_code == 2
+    assert res.stderr.strip().startswith("error: --gui: a window needs a display and DISPLAY is not set")
+    no_traceback(res)
+
+
 def test_batch_bad_input_exits_2_before_any_run(bad_files, tmp_path, monkeypatch):
     monkeypatch.setattr(batch, "_run_serial", lambda *a: pytest.fail("ran"))
     monkeypatch.setattr(batch, "_run_pool", lambda *a: pytest.fail("ran"))

@@ -2,7 +2,21 @@
 
 from __future__ import annotations
 
+import os
+import sys
+
 import pybullet as pb
+
+
+def display_problem() -> str | None:
+    """Why a PyBullet window cannot open here, or None. On Linux without a display PyBullet's GUI
+    ends the whole process ("cannot connect to X server"), so it is asked before connecting."""
+    if sys.platform.startswith("linux") and not os.environ.get("DISPLAY"):
+        return (
+            "a window needs a display and DISPLAY is not set; run without --gui "
+            "(add --video FILE.mp4 to watch the run headless)"
+        )
+    return None
 
 
 class World:
@@ -16,6 +30,8 @@ class World:
         self, physics_hz: float, gui: bool = False, solver_iterations: int = 50, deformable: bool = False
     ):
         self.dt = 1.0 / physics_hz
+        if gui and (problem := display_problem()):
+            raise RuntimeError(f"PyBullet GUI: {problem}")
         self.client = pb.connect(pb.GUI if gui else pb.DIRECT)
         if self.client < 0:
             raise RuntimeError("PyBullet could not open a GUI window (no display?); run without --gui")
