@@ -1,12 +1,13 @@
 """Simulation speed: the closed loop against the same world stepped with no controller (physics only).
 
-For each scenario and controller: simulated seconds, wall seconds, real-time factor, the
-controller's median step time, and, in the same process right after, the physics-only wall time
-for the same simulated time and the ratio loop_wall / physics_wall: how far the whole loop is
-from the physics engine's own limit. Where the loop's wall time went: the physics steps (with
-the partner's arm forces applied at each), the controller (interface and WBC), and the rest
-(building the world and settling the grasp, then each step reading the sensors, the partner's
-script, the safety monitors and the log), as shares of it.
+For each scenario and controller: the closed loop's simulated seconds, wall seconds and
+real-time factor, the controller's median step time, and, in the same process right after, the
+physics-only wall time for the same simulated time and the ratio loop_wall / physics_wall: how
+far the whole loop is from the physics engine's own limit. Both leave out building the world
+(and the loop settling the grasp before t = 0), which is reported apart as ``setup_s``. Where the
+loop's wall time went: the physics steps (with the robot's servos and the partner's arm forces
+applied at each), the controller (interface and WBC), and the rest (reading the sensors, the
+partner's script, the safety monitors, the log), as shares of it.
 """
 
 from __future__ import annotations
@@ -27,6 +28,7 @@ COLUMNS = (
     ("scenario", "scenario", "{}"),
     ("controller", "controller", "{}"),
     ("sim_s", "sim s", "{:.1f}"),
+    ("setup_s", "setup s", "{:.2f}"),
     ("wall_s", "wall s", "{:.2f}"),
     ("real_time_factor", "RTF", "{:.1f}"),
     ("controller_median_ms", "ctrl ms (median)", "{:.3f}"),
@@ -78,16 +80,17 @@ def bench_sim(
                 "scenario": scenario.name,
                 "controller": scenario.controller.kind,
                 "sim_s": float(result.sim_s),
-                "wall_s": float(result.wall_s),
-                "real_time_factor": _ratio(result.sim_s, result.wall_s),
+                "setup_s": float(result.wall_s - result.loop_wall_s),
+                "wall_s": float(result.loop_wall_s),
+                "real_time_factor": _ratio(result.sim_s, result.loop_wall_s),
                 "controller_median_ms": float(np.median(ms)) if len(ms) else float("nan"),
                 "physics_wall_s": physics_wall,
                 "physics_real_time_factor": _ratio(result.sim_s, physics_wall),
-                "loop_over_physics": _ratio(result.wall_s, physics_wall),
-                "physics_share": _ratio(result.physics_wall_s, result.wall_s),
-                "controller_share": _ratio(result.controller_wall_s, result.wall_s),
-                "rest_share": _ratio(result.wall_s - result.physics_wall_s - result.controller_wall_s,
-                                     result.wall_s),
+                "loop_over_physics": _ratio(result.loop_wall_s, physics_wall),
+                "physics_share": _ratio(result.physics_wall_s, result.loop_wall_s),
+                "controller_share": _ratio(result.controller_wall_s, result.loop_wall_s),
+                "rest_share": _ratio(result.loop_wall_s - result.physics_wall_s - result.controller_wall_s,
+                                     result.loop_wall_s),
                 "failure": result.failure,
             }
         )

@@ -123,5 +123,6 @@ def test_bench_sim_json(tmp_path):
     assert row["real_time_factor"] == pytest.approx(row["sim_s"] / row["wall_s"])
     assert row["loop_over_physics"] == pytest.approx(row["wall_s"] / row["physics_wall_s"])
     assert row["controller_median_ms"] > 0
+    assert row["setup_s"] > 0  # building the world and settling the grasp, outside the loop's wall
     shares = [row["physics_share"], row["controller_share"], row["rest_share"]]
     assert all(0.0 < x < 1.0 for x in shares) and sum(shares) == pytest.approx(1.0)

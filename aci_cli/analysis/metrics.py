@@ -220,7 +220,9 @@ def compute_metrics(result: RunResult, scenario: Scenario) -> dict[str, Any]:
         events). ``rotation_final_error_m`` / ``rotation_final_error_rad``: the tool against
         :math:`T_{r,des}^w` when each planned motion ends (``rotation_end`` events), position
         distance and rotation angle, the largest over the run's planned motions (null when none ended).
-        ``real_time_factor``, ``sim_s``, ``wall_s``; ``controller_median_ms``.
+        ``real_time_factor`` = ``sim_s`` / ``wall_s``, the whole run's wall time (building the world
+        and settling the grasp included; ``aci bench sim`` times the loop alone);
+        ``controller_median_ms``.
         ``intervals``: one entry per sub-movement (``segment_start`` to ``segment_end``; an
         unfinished one has ``end_s`` null and runs to the last row) or, when the segments
         carry ``interval`` labels, one per label over the rows whose ``interval`` column equals

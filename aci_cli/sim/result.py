@@ -76,6 +76,9 @@ class RunResult:
     ``target_yaw``, T_r,des) and ``rotation_end`` (with ``error_m`` and ``error_rad``: the tool
     against T_r,des when the plan ends, position distance and rotation angle).
     ``failure`` is set when the simulation itself went wrong (NaN, a body flying off).
+    ``wall_s`` is the whole run's wall time, building the world and settling the grasp included;
+    ``loop_wall_s`` the closed loop's alone (the ``sim_s`` simulated seconds), of which
+    ``physics_wall_s`` stepping the physics and ``controller_wall_s`` the controller.
     """
 
     timeseries: pd.DataFrame
@@ -85,6 +88,7 @@ class RunResult:
     segment_intervals: list[int | None] = field(default_factory=list)
     sim_s: float = 0.0
     wall_s: float = 0.0
+    loop_wall_s: float = 0.0
     physics_wall_s: float = 0.0
     controller_wall_s: float = 0.0
     failure: str | None = None

@@ -221,6 +221,7 @@ def _loop(
     failure = None
     report_every = max(1, n_steps // 100)
     k = 0
+    loop0 = time.perf_counter()
     for k in range(n_steps):
         t = k * dt
         if frame is not None:
@@ -320,6 +321,7 @@ def _loop(
             tail_left -= 1
             if tail_left <= 0:
                 break
+    loop_wall = time.perf_counter() - loop0
     if progress is not None:
         progress(1.0)
     rows = log[: k + 1]
@@ -334,6 +336,7 @@ def _loop(
         segment_intervals=list(motion.segment_intervals),
         sim_s=float(rows[-1, COLUMN["t"]] + dt) if len(rows) else 0.0,
         wall_s=time.perf_counter() - wall0,
+        loop_wall_s=loop_wall,
         physics_wall_s=physics_wall,
         controller_wall_s=controller_wall,
         failure=failure,
