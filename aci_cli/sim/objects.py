@@ -356,21 +356,25 @@ class RopeObject(SimObject):
         :math:`d > L`, with :math:`k = EA / L`: on the tool toward the hand, on the hand toward the tool."""
         client = self.client
         body, link, tool_local = self._robot_link
-        com, orn, v_com, omega = body_state(client, body, link)
-        tool = pb.multiplyTransforms(com.tolist(), orn, tool_local, _IDENTITY, physicsClientId=client)[0]
-        hand, _, v_hand, _ = self.hand.state()
+        # Positions first: slack is the common case, and this runs at the physics rate.
+        com, orn = (pb.getLinkState(body, link, physicsClientId=client)[:2] if link >= 0
+                    else pb.getBasePositionAndOrientation(body, physicsClientId=client))
+        tool = pb.multiplyTransforms(com, orn, tool_local, _IDENTITY, physicsClientId=client)[0]
+        hand = pb.getBasePositionAndOrientation(self.hand.body, physicsClientId=client)[0]
         d = math.dist(tool, hand)
-        if d <= self._length:  # slack: the common case, kept cheap (it runs at the physics rate)
+        if d <= self._length:
             self.tension = 0.0
             self._pull = _ZERO3
             return
+        com, _, v_com, omega = body_state(client, body, link)
+        hand, _, v_hand, _ = self.hand.state()
         tool = np.array(tool)
         v_tool = v_com + np.cross(omega, tool - com)
         u = (hand - tool) / d
         self.tension = max(0.0, self._k * (d - self._length) + self._c * float((v_hand - v_tool) @ u))
         self._pull = self.tension * u
         pb.applyExternalForce(body, link, self._pull.tolist(), tool.tolist(), pb.WORLD_FRAME,
-                              physicsClientId=self.client)
+                              physicsClientId=client)
         self.hand.push(-self._pull, np.zeros(3), hand)
 
     def force_on_tool(self) -> np.ndarray:
