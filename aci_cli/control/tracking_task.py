@@ -37,6 +37,8 @@ class TwistTrackingTask(Task):
         body_name: The MuJoCo body whose frame origin is tracked.
         K: Pose feedback gains, shape (6,), in [1/s].
         dt: Control period in [s] that turns velocities into displacements.
+        last_pose_error: :math:`x_d \ominus x` as the last :meth:`compute_error` (or
+            :meth:`pose_error`) found it, shape (6,); overwritten by the next call.
     """
 
     def __init__(
@@ -78,7 +80,7 @@ class TwistTrackingTask(Task):
         self.dt = float(dt)
         self._body_id = body_id
         self._jac = np.zeros((6, model.nv))
-        self._pose_error = np.zeros(6)
+        self.last_pose_error = np.zeros(6)
         self._pos_d: np.ndarray | None = None
         self._rot_d: np.ndarray | None = None
         self._twist_d: np.ndarray | None = None
@@ -109,7 +111,7 @@ class TwistTrackingTask(Task):
             raise TargetNotSet(self.__class__.__name__)
         data = configuration.data
         rot = data.xmat[self._body_id].reshape(3, 3)
-        e = self._pose_error
+        e = self.last_pose_error
         np.subtract(self._pos_d, data.xpos[self._body_id], out=e[:3])
         e[3:] = pin.log3(self._rot_d @ rot.T)
         return e

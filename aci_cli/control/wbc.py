@@ -307,8 +307,8 @@ class WholeBodyController:
         # mink: the tracking task at q; ||k qdot||^2_W2 of Eq. 1 is the LM damping k^2 w2 on H.
         configuration = self._configuration
         configuration.update(q)
-        self.pose_error = self._tracking.pose_error(configuration).copy()
         problem = mink.build_ik(configuration, self._tasks, self.dt, damping=k * k * g.W2, limits=[])
+        self.pose_error = self._tracking.last_pose_error.copy()  # as the task's error used it
         lower, upper = self.velocity_bounds(q)
         problem.lb, problem.ub = self.dt * lower, self.dt * upper
         return problem
