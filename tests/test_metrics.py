@@ -84,6 +84,19 @@ def run(ts=None, ev=None, **kw) -> RunResult:
     )
 
 
+def test_alignment_turns_the_ideal_offset_with_the_torso(tmp_path):
+    """A grasp offset that turns with the partner's scripted turn is aligned; one that stays is not."""
+    ts = timeseries()
+    psi = np.clip((T - 1.0) / 2.0, 0.0, 1.0) * np.pi / 2  # a 90 deg turn over [1, 3] s
+    ts["torso_turn"] = psi
+    ts["robot_marker_x"] = ts["human_marker_x"] + np.cos(psi)  # the 1 m offset along x, turned
+    ts["robot_marker_y"] = ts["human_marker_y"] + np.sin(psi)
+    assert compute_metrics(run(ts), scenario(tmp_path))["alignment_m"] == pytest.approx(0.0, abs=1e-12)
+    ts["torso_turn"] = 0.0  # the robot came round but the partner did not turn: misaligned
+    m = compute_metrics(run(ts), scenario(tmp_path))
+    assert m["alignment_m"] > 0.5
+
+
 def test_known_answers(tmp_path):
     m = compute_metrics(run(), scenario(tmp_path))
     assert m["completed"] is True

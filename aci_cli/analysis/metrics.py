@@ -50,13 +50,23 @@ HUMAN_MARKER = ("human_marker_x", "human_marker_y", "human_marker_z")
 
 def _alignment(ts: pd.DataFrame, t_s: float, t_e: float) -> float | None:
     r"""D_AM (Sec. VI.D): the time mean over [t_s, t_e] of
-    :math:`\| r_{crm} - r_{chm} - (r_{srm} - r_{shm}) \|`, the start being the first row."""
+    :math:`\| r_{crm} - r_{chm} - R_z(\psi) (r_{srm} - r_{shm}) \|`, the start being the first row.
+
+    :math:`\psi` is the script's torso turn so far (``torso_turn``): after a turn the ideal
+    configuration is the start's turned with the partner, as the partner expects it. Without
+    turns :math:`R_z(\psi) = I` and this is the paper's formula.
+    """
     if ts.empty:
         return None
     offset = ts.loc[:, list(ROBOT_MARKER)].to_numpy(dtype=float) - ts.loc[:, list(HUMAN_MARKER)].to_numpy(
         dtype=float
     )
-    return _time_mean(ts["t"].to_numpy(dtype=float), np.linalg.norm(offset - offset[0], axis=1), t_s, t_e)
+    ideal = np.tile(offset[0], (len(offset), 1))
+    if "torso_turn" in ts:
+        psi = ts["torso_turn"].fillna(0.0).to_numpy(dtype=float)
+        c, s = np.cos(psi), np.sin(psi)
+        ideal[:, 0], ideal[:, 1] = c * offset[0, 0] - s * offset[0, 1], s * offset[0, 0] + c * offset[0, 1]
+    return _time_mean(ts["t"].to_numpy(dtype=float), np.linalg.norm(offset - ideal, axis=1), t_s, t_e)
 
 
 def path_waypoints(motion: ScriptedMotion) -> np.ndarray:
@@ -202,7 +212,8 @@ def compute_metrics(result: RunResult, scenario: Scenario) -> dict[str, Any]:
         ``alignment_m``: :math:`D_{AM}` of Sec. VI.D,
         :math:`\frac{1}{t_e - t_s}\int_{t_s}^{t_e} \| r_{crm} - r_{chm} - (r_{srm} - r_{shm}) \| dt`
         from the grasp markers, the start :math:`s` being the first row, :math:`t_s` the first
-        ``segment_start`` and :math:`t_e` the ``script_complete`` time (else the last row).
+        ``segment_start`` and :math:`t_e` the ``script_complete`` time (else the last row); after a
+        torso turn the start's offset is turned with it (``_alignment``).
         ``mean_force_n`` / ``peak_force_n``: :math:`\|f\|` of the F/T force, mean over the rows
         where the partner moves / peak over all rows.
         ``alpha_mean``: mean :math:`\alpha` over the moving rows where the hand moved enough for

@@ -233,6 +233,7 @@ def _loop(
         f = ft.read(raw, tool_rot)
         hand_pos, hand_yaw, hand_v, _ = partner.hand_state()
         intention = partner.intention
+        torso_turn = intention.turn  # of this step's markers (the partner advances below)
         sample = mocap.observe(t, intention.torso_pos, partner.torso_yaw, hand_pos, hand_yaw, hand_v)
         body = BodyYaw(sample.torso_pos, sample.torso_yaw, sample.hand_yaw, sample.torso_yaw_rate)
 
@@ -294,6 +295,7 @@ def _loop(
         row[COLUMN["human_marker_x"] : COLUMN["human_marker_z"] + 1] = human_marker
         row[COLUMN["human_force_n"]] = float(np.linalg.norm(partner.force))
         row[COLUMN["progress_m"]] = partner.tau
+        row[COLUMN["torso_turn"]] = torso_turn
         row[COLUMN["segment"]] = segment
         row[COLUMN["interval"]] = label if label is not None else 0
         row[COLUMN["moving"]] = float(moving)
