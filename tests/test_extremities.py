@@ -75,3 +75,19 @@ def test_rope_aci_completes_as_teleop():
     m = outcome("rope", "aci")
     assert m["completed"]
     assert m["alpha_mean"] > 0.8
+
+
+def test_a_nearly_taut_rope_is_followed_when_pulled_and_not_when_pushed():
+    """Admittance with 2 cm of slack: the partner's pull along x reaches the robot through the taut
+    rope, which hardly stretches; walking back, the rope goes slack and pushes nothing."""
+    sc = load(SCENARIOS / "extremities_rope.yaml", ["controller.kind=admittance", "object.slack_m=0.02"])
+    result = run(sc)
+    assert result.failure is None, result.failure
+    ends = [e["name"] for e in result.events if e["kind"] == "segment_end"]
+    assert ends == ["x_forward"]  # pulled: followed
+    assert any(e["kind"] == "partner_gave_up" for e in result.events)  # pushed back: not
+    ts = result.timeseries
+    grasps = ts[["robot_marker_x", "robot_marker_y", "robot_marker_z"]].to_numpy() - ts[
+        ["human_marker_x", "human_marker_y", "human_marker_z"]
+    ].to_numpy()
+    assert np.linalg.norm(grasps, axis=1).max() < sc.object.length_m + 0.005
