@@ -451,6 +451,27 @@ def test_unchecked_steps_are_the_same_steps():
         checked.step(np.full(9, np.nan), p, R, np.zeros(6))
 
 
+def test_tool_state_is_the_pinocchio_pose_and_J_qdot(controller):
+    """The sensing pass (MuJoCo's, in mink's configuration) gives the tool pose of pinocchio's URDF
+    model and the twist J qd; a step at the same q reuses it, a step at another q does not."""
+    rng = np.random.default_rng(5)
+    fresh = WholeBodyController(GAINS, DT)
+    for _ in range(3):
+        q = kairos.default_configuration(rng.normal(scale=0.3, size=3))
+        q[kairos.N_BASE:] += rng.normal(scale=0.2, size=6)
+        qd = rng.normal(scale=0.3, size=9)
+        pos, rot, v, omega = controller.tool_state(q, qd)
+        p, R = tool_pose(q)
+        np.testing.assert_allclose(pos, p, atol=1e-12)
+        np.testing.assert_allclose(rot, R, atol=1e-12)
+        np.testing.assert_allclose(np.concatenate([v, omega]), tool_jacobian(q) @ qd, atol=1e-12)
+        x_d = (p + 0.01, R, rng.normal(scale=0.1, size=6))
+        np.testing.assert_array_equal(controller.step(q, *x_d), fresh.step(q, *x_d))
+        # A step at another q than the sensed one runs its own kinematics pass.
+        q_other = q + 0.01
+        np.testing.assert_array_equal(controller.step(q_other, *x_d), fresh.step(q_other, *x_d))
+
+
 def test_default_gains_come_through_the_one_loader(tmp_path, monkeypatch):
     """default_wbc_gains reads the defaults as every scenario does: a bad key names the file and key."""
     import yaml

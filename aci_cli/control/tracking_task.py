@@ -78,7 +78,7 @@ class TwistTrackingTask(Task):
         self.body_name = body_name
         self.K = K
         self.dt = float(dt)
-        self._body_id = body_id
+        self.body_id = body_id
         self._jac = np.zeros((6, model.nv))
         self._cost_column = cost[:, None]
         self.weighted_jacobian = np.zeros((6, model.nv))
@@ -114,9 +114,9 @@ class TwistTrackingTask(Task):
         if self._pos_d is None or self._rot_d is None:
             raise TargetNotSet(self.__class__.__name__)
         data = configuration.data
-        rot = data.xmat[self._body_id].reshape(3, 3)
+        rot = data.xmat[self.body_id].reshape(3, 3)
         e = self.last_pose_error
-        np.subtract(self._pos_d, data.xpos[self._body_id], out=e[:3])
+        np.subtract(self._pos_d, data.xpos[self.body_id], out=e[:3])
         e[3:] = pin.log3(self._rot_d @ rot.T)
         return e
 
@@ -132,7 +132,7 @@ class TwistTrackingTask(Task):
         Returns an internal buffer that the next call overwrites.
         """
         jac = self._jac
-        mujoco.mj_jacBody(configuration.model, configuration.data, jac[:3], jac[3:], self._body_id)
+        mujoco.mj_jacBody(configuration.model, configuration.data, jac[:3], jac[3:], self.body_id)
         return jac
 
     def compute_qp_residual(self, configuration: Configuration) -> tuple[np.ndarray, np.ndarray, float]:

@@ -174,11 +174,12 @@ class WholeBodyController:
     tool holds its pose, which only the base can provide: the base follows the arm.
 
     **One kinematics pass per step.** mink's configuration runs MuJoCo's forward kinematics at
-    :math:`q` once; the tool Jacobian it gives the tracking task (world-aligned, at the tool
-    frame's origin: pinocchio's ``LOCAL_WORLD_ALIGNED`` Jacobian, a test keeps them equal) is the
-    same :math:`J` the manipulability index and the null-space projector use. The QP goes to
-    daqp directly (``daqp.solve``, its box as simple bounds), without qpsolvers' per-call
-    conversions.
+    :math:`q` once: in :meth:`tool_state`, when the encoders are read (the interface gets the tool
+    pose and twist from it), or else in :meth:`step`. The tool Jacobian it gives the tracking task
+    (world-aligned, at the tool frame's origin: pinocchio's ``LOCAL_WORLD_ALIGNED`` Jacobian, a
+    test keeps them equal) is the same :math:`J` the manipulability index and the null-space
+    projector use. The QP goes to daqp directly (``daqp.solve``, its box as simple bounds),
+    without qpsolvers' per-call conversions.
 
     ``check_inputs`` (default) checks the shapes, finiteness and rotation matrix of every
     :meth:`step`'s arguments; a caller that produces them itself (the interface's reference
@@ -238,6 +239,7 @@ class WholeBodyController:
         self.null_space_scale = 0.0
         self.pose_error = np.zeros(6)
         self.qdot_primary = np.zeros(n)
+        self._kinematics_at: bytes | None = None  # the q (its bytes) mink's configuration is at
 
     # --- kinematics ------------------------------------------------------------------------------
 
@@ -283,6 +285,29 @@ class WholeBodyController:
             self._pin_model, self._pin_data, self._tool_id, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
         )
 
+    def tool_state(
+        self, q: np.ndarray, qd: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        r"""Tool position, rotation matrix, linear and angular velocity (world frame) at ``q, qd``.
+
+        The step's kinematics pass (MuJoCo's, in mink's configuration), run when the encoders are
+        read: a :meth:`step` at the same ``q`` uses it as it is. The twist is :math:`J \dot q`
+        with the tracking task's Jacobian :math:`J` (world-aligned, at the tool frame's origin).
+        """
+        if self.check_inputs:
+            q = self._check_q(q)
+        self._update(q)
+        data, body = self._configuration.data, self._tracking.body_id
+        twist = self._tracking.compute_jacobian(self._configuration) @ qd
+        return data.xpos[body].copy(), data.xmat[body].reshape(3, 3).copy(), twist[:3], twist[3:]
+
+    def _update(self, q: np.ndarray) -> None:
+        """mink's configuration at ``q``: its kinematics, unless it is there already."""
+        at = q.tobytes()
+        if at != self._kinematics_at:
+            self._configuration.update(q)
+            self._kinematics_at = at
+
     def velocity_bounds(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         r"""The box the QP enforces on :math:`\dot q` at ``q``: velocity and position limits combined.
 
@@ -317,7 +342,7 @@ class WholeBodyController:
         """The problem, the tool Jacobian J it was built with, and the velocity bounds (not times dt)."""
         g = self.gains
         configuration = self._configuration
-        configuration.update(q)  # the step's one kinematics pass
+        self._update(q)  # the step's one kinematics pass (done already by tool_state at this q)
         self._tracking.set_reference(x_d_pos, x_d_rot, xdot_d, check=False)  # checked by the caller
         J = self._tracking.compute_jacobian(configuration)
         w = manipulability(J[:, kairos.N_BASE :])

@@ -2,8 +2,8 @@
 act, log; then the partner decides and the physics steps.
 
 - faults: those due now are switched on or off (``faults``; only in a run with faults);
-- sense: the joint encoders (tool pose and twist by the robot's kinematics), the wrist F/T
-  force and the MoCap sample: all the controller may see (``sensors``);
+- sense: the joint encoders (tool pose and twist by the whole-body controller's kinematics pass
+  of the step), the wrist F/T force and the MoCap sample: all the controller may see (``sensors``);
 - interface and WBC: plain measurements in, joint velocities out (``aci_cli.control``): the MoCap
   watchdog (is v_h usable?) and the release detector (has the partner let go? then rest) first;
 - safety: the base limits and the protective stop, its brakes engaged while it holds (``safety``);
@@ -167,7 +167,7 @@ def _loop(
             faults.step(t)
         # sense
         q, qd = robot.joint_state()
-        tool_pos, tool_rot, v_ee, _ = robot.tool_state(q, qd)
+        tool_pos, tool_rot, v_ee, _ = wbc.tool_state(q, qd)  # the WBC's kinematics pass of this step
         robot_marker, human_marker = obj.markers(scene.hand_raw)
         raw = obj.force_on_tool()
         f = ft.read(raw, tool_rot)
