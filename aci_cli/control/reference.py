@@ -124,7 +124,7 @@ class ReferenceGenerator:
         # Eq. 8, exact for the twist held over the period (new arrays: the returned ones stay as they are).
         self.x_d_pos = x_d_pos + self.dt * xdot_d[:3]
         omega = xdot_d[3:]
-        if omega.any():
+        if zeta != 0.0 and omega.any():  # zeta = 0: omega is zero (Eq. 7), the rotation stays
             self.x_d_rot = pin.exp3(self.dt * omega) @ x_d_rot
         self._steps += 1
         if self._steps % _REPROJECT_EVERY == 0:

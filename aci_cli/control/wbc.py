@@ -218,6 +218,8 @@ class WholeBodyController:
         )
         self._tasks = [self._tracking]
         self._q_min, self._q_max, self._qdot_max = kairos.joint_limits()
+        self._q_range = np.stack([self._q_min, self._q_max])  # rows: the box's lower and upper side
+        self._qdot_range = np.stack([-self._qdot_max, self._qdot_max])
         n, nb = kairos.N_JOINTS, kairos.N_BASE
         self._no_constraints = np.zeros((0, n))  # daqp: only the box, as simple bounds
         self._sense = np.zeros(n, dtype=np.intc)
@@ -231,6 +233,7 @@ class WholeBodyController:
 
         # Secondary task constants.
         self._w3 = np.array([gains.W3_base] * nb + [gains.W3_arm] * (n - nb))
+        self._posture_w3 = gains.posture_gain * self._w3  # g W_3 of Eq. 2
         self._q_def = np.zeros(n)
         self._q_def[nb:] = gains.q_def_arm
 
@@ -314,10 +317,15 @@ class WholeBodyController:
         :math:`\max(-\dot q_{max}, \gamma (q_{min} - q) / dt) \le \dot q \le
         \min(\dot q_{max}, \gamma (q_{max} - q) / dt)`.
         """
-        g = POSITION_LIMIT_GAIN / self.dt
-        lower = np.maximum(-self._qdot_max, g * (self._q_min - q))
-        upper = np.minimum(self._qdot_max, g * (self._q_max - q))
-        return lower, upper
+        bounds = self._bounds(q)
+        return bounds[0], bounds[1]
+
+    def _bounds(self, q: np.ndarray) -> np.ndarray:
+        """:meth:`velocity_bounds` as the rows of one (2, n) array (half the numpy calls)."""
+        bounds = (POSITION_LIMIT_GAIN / self.dt) * (self._q_range - q)
+        np.maximum(self._qdot_range[0], bounds[0], out=bounds[0])
+        np.minimum(self._qdot_range[1], bounds[1], out=bounds[1])
+        return bounds
 
     # --- control ---------------------------------------------------------------------------------
 
@@ -351,9 +359,9 @@ class WholeBodyController:
         # mink: the tracking task at q; ||k qdot||^2_W2 of Eq. 1 is the LM damping k^2 w2 on H.
         problem = mink.build_ik(configuration, self._tasks, self.dt, damping=k * k * g.W2, limits=[])
         self.pose_error = self._tracking.last_pose_error.copy()  # as the task's error used it
-        lower, upper = self.velocity_bounds(q)
-        problem.lb, problem.ub = self.dt * lower, self.dt * upper
-        return problem, J, lower, upper
+        bounds = self._bounds(q)
+        problem.lb, problem.ub = self.dt * bounds
+        return problem, J, bounds[0], bounds[1]
 
     def step(self, q: np.ndarray, x_d_pos: np.ndarray, x_d_rot: np.ndarray, xdot_d: np.ndarray) -> np.ndarray:
         """Desired joint velocities for one control period.
@@ -391,7 +399,7 @@ class WholeBodyController:
         g = self.gains
         nb = kairos.N_BASE
         self._q_def[:nb] = q[:nb]
-        qdot_2 = g.posture_gain * self._w3 * (self._q_def - q)
+        qdot_2 = self._posture_w3 * (self._q_def - q)
         k = self.damping_factor
         mu = (k * k - g.damping_min**2) * g.W2
         d = null_space_project(self._tracking.weighted_jacobian, qdot_2, mu)  # sqrt(W1) J, as the QP's
