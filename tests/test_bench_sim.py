@@ -37,3 +37,21 @@ def test_bench_sim_json(tmp_path):
     assert sum(parts) == pytest.approx(row["loop_us"], rel=0.02)
     steps = row["sim_s"] * 500  # the default 500 Hz control
     assert row["physics_only_us"] == pytest.approx(row["physics_wall_s"] / steps * 1e6, rel=1e-6)
+
+
+def test_the_baseline_runs_between_the_loop_s_chunks():
+    """The loop's frame hook steps the physics-only world a chunk after each chunk of the loop's."""
+    from aci_cli.experiments.bench_sim import BASELINE_CHUNK, _interleaving
+
+    class Baseline:
+        def __init__(self):
+            self.calls = []
+
+        def step(self, n):
+            self.calls.append((k, n))
+
+    baseline = Baseline()
+    hook = _interleaving(baseline, 500.0)
+    for k in range(2 * BASELINE_CHUNK + 10):
+        hook(k / 500.0, None)
+    assert baseline.calls == [(BASELINE_CHUNK, BASELINE_CHUNK), (2 * BASELINE_CHUNK, BASELINE_CHUNK)]

@@ -1,10 +1,16 @@
 """Simulation speed: the closed loop against the same world stepped with no controller (physics only).
 
 For each scenario and controller: the closed loop's simulated seconds, wall seconds and
-real-time factor, the controller's median step time, and, in the same process right after, the
-physics-only wall time for the same simulated time and the ratio loop_wall / physics_wall: how
-far the whole loop is from the physics engine's own limit. Both leave out building the world
-(and the loop settling the grasp before t = 0), which is reported apart as ``setup_s``.
+real-time factor, the controller's median step time, and the physics-only wall time for the same
+simulated time and the ratio loop_wall / physics_wall: how far the whole loop is from the physics
+engine's own limit. Both leave out building the world (and the loop settling the grasp before
+t = 0), which is reported apart as ``setup_s``.
+
+**Interleaved.** The physics-only world is stepped in chunks of ``BASELINE_CHUNK`` control
+periods between the loop's chunks of as many (the loop's frame hook, whose time is not the
+loop's), and the rest after it: both see the machine as it is at the same moment, so the ratio
+holds on a machine whose speed varies while it runs (measured on this shared 2-core VM: the loop's
+wall time varied by 1.6x between back-to-back runs).
 
 Where the loop's wall time went, in microseconds per control step, by the loop's parts
 (``aci_cli.sim.runner.PARTS``): sensing (encoders and tool kinematics, F/T, MoCap), the
@@ -28,6 +34,7 @@ from .. import config, shipped
 from ..sim.runner import PARTS
 
 SCENARIOS = shipped.folder(shipped.SCENARIOS)
+BASELINE_CHUNK = 250  # control periods of physics only between the loop's (0.5 s simulated at 500 Hz)
 EXTREMITIES = (SCENARIOS / "extremities_rigid_rod.yaml", SCENARIOS / "extremities_rope.yaml")
 
 COLUMNS = (
@@ -59,6 +66,17 @@ def _ratio(a: float, b: float) -> float:
     return a / b if b > 0 else float("nan")
 
 
+def _interleaving(baseline: Any, control_hz: float) -> Callable[[float, Any], None]:
+    """The loop's frame hook: ``BASELINE_CHUNK`` periods of the baseline after each as many of the loop's."""
+
+    def hook(t: float, _scene: Any) -> None:
+        k = round(t * control_hz)
+        if k and k % BASELINE_CHUNK == 0:
+            baseline.step(BASELINE_CHUNK)
+
+    return hook
+
+
 def bench_sim(
     files: Sequence[str | Path] | None,
     controllers: Sequence[str],
@@ -87,8 +105,13 @@ def bench_sim(
         with native_stdout_to_stderr():
             from ..sim import runner
 
-            result = runner.run(scenario)
-            physics_wall = float(runner.run_physics_only(scenario, result.sim_s))
+            baseline = runner.PhysicsBaseline(scenario)
+            try:
+                result = runner.run(scenario, frame=_interleaving(baseline, scenario.sim.control_hz))
+                baseline.step(len(result.timeseries) - baseline.steps)  # the same simulated time
+            finally:
+                baseline.close()
+            physics_wall = baseline.wall_s
         ms = result.timeseries["controller_ms"] if "controller_ms" in result.timeseries else []
         steps = max(len(result.timeseries), 1)
         per_step = {f"{part}_us": result.part_wall_s.get(part, 0.0) / steps * 1e6 for part in PARTS}
@@ -97,7 +120,7 @@ def bench_sim(
                 "scenario": scenario.name,
                 "controller": scenario.controller.kind,
                 "sim_s": float(result.sim_s),
-                "setup_s": float(result.wall_s - result.loop_wall_s),
+                "setup_s": float(result.wall_s - result.loop_wall_s - result.hook_wall_s),
                 "wall_s": float(result.loop_wall_s),
                 "real_time_factor": _ratio(result.sim_s, result.loop_wall_s),
                 "controller_median_ms": float(np.median(ms)) if len(ms) else float("nan"),

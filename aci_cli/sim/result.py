@@ -86,7 +86,8 @@ class RunResult:
     ``failure`` is set when the simulation itself went wrong (NaN, a body flying off, a state beyond
     the sanity bounds of ``safety.sanity``).
     ``wall_s`` is the whole run's wall time, building the world and settling the grasp included;
-    ``loop_wall_s`` the closed loop's alone (the ``sim_s`` simulated seconds), and
+    ``loop_wall_s`` the closed loop's alone (the ``sim_s`` simulated seconds; the time spent in the
+    run's frame hook, a video's frames or a benchmark's baseline, is ``hook_wall_s``), and
     ``part_wall_s`` how it divides among the loop's parts (``runner.PARTS``: sense, interface,
     wbc, safety, log, partner, physics, checks), of which ``physics_wall_s`` is stepping the
     physics (the servos and the partner's arm included) and ``controller_wall_s`` the interface
@@ -101,6 +102,7 @@ class RunResult:
     sim_s: float = 0.0
     wall_s: float = 0.0
     loop_wall_s: float = 0.0
+    hook_wall_s: float = 0.0
     part_wall_s: dict[str, float] = field(default_factory=dict)
     failure: str | None = None
 

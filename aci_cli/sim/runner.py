@@ -49,13 +49,15 @@ FrameHook = Callable[[float, Scene], None]
 
 
 class _Laps:
-    """The loop's wall time by part (``PARTS``), lap by lap: a lap costs one ``perf_counter`` call."""
+    """The loop's wall time by part (``PARTS``), lap by lap: a lap costs one ``perf_counter`` call.
+    Time charged to none of them (``skip``: the frame hook's) is kept in ``outside``."""
 
-    __slots__ = ("seconds", "last")
+    __slots__ = ("seconds", "last", "outside")
 
     def __init__(self) -> None:
         self.seconds = dict.fromkeys(PARTS, 0.0)
         self.last = time.perf_counter()
+        self.outside = 0.0
 
     def lap(self, part: str) -> float:
         """Charge the time since the last lap to ``part``; returns that time [s]."""
@@ -64,6 +66,12 @@ class _Laps:
         self.seconds[part] += elapsed
         self.last = now
         return elapsed
+
+    def skip(self) -> None:
+        """The time since the last lap is not the loop's."""
+        now = time.perf_counter()
+        self.outside += now - self.last
+        self.last = now
 
 
 def _settle(scene: Scene, steps: int) -> tuple[np.ndarray, np.ndarray]:
@@ -163,6 +171,7 @@ def _loop(
         t = k * dt
         if frame is not None:
             frame(t, scene)
+            laps.skip()  # a video's frame or a benchmark's baseline is not the loop's time
         if faults is not None:
             faults.step(t)
         # sense
@@ -243,7 +252,7 @@ def _loop(
             tail_left -= 1
             if tail_left <= 0:
                 break
-    loop_wall = time.perf_counter() - loop0
+    loop_wall = time.perf_counter() - loop0 - laps.outside
     if progress is not None:
         progress(1.0)
     timeseries = log.frame()
@@ -256,19 +265,30 @@ def _loop(
         sim_s=float(timeseries["t"].iloc[-1] + dt) if len(timeseries) else 0.0,
         wall_s=time.perf_counter() - wall0,
         loop_wall_s=loop_wall,
+        hook_wall_s=laps.outside,
         part_wall_s=laps.seconds,
         failure=failure,
     )
 
 
-def run_physics_only(scenario: Scenario, sim_s: float) -> float:
-    """Wall seconds to step the same world for ``sim_s`` with no controller: the engine's own limit."""
-    scene = Scene(scenario)
-    try:
-        n = round(sim_s * scenario.sim.control_hz)
+class PhysicsBaseline:
+    """The same world stepped with no controller: the engine's own limit, the loop's baseline.
+
+    ``step(n)`` steps it ``n`` control periods (``Scene.step_physics``: the servos holding, the
+    partner's arm and the object's springs acting) and adds their wall time to ``wall_s``.
+    """
+
+    def __init__(self, scenario: Scenario):
+        self.scene = Scene(scenario)
+        self.steps = 0
+        self.wall_s = 0.0
+
+    def step(self, n: int) -> None:
         tic = time.perf_counter()
         for _ in range(n):
-            scene.step_physics()
-        return time.perf_counter() - tic
-    finally:
-        scene.close()
+            self.scene.step_physics()
+        self.wall_s += time.perf_counter() - tic
+        self.steps += n
+
+    def close(self) -> None:
+        self.scene.close()

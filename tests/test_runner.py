@@ -1,0 +1,38 @@
+"""The closed loop's own accounting (aci_cli.sim.runner): its wall time by part, and what is not its time."""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+
+import pytest
+
+from aci_cli import config
+from aci_cli.sim import runner
+
+ROD = Path(__file__).resolve().parents[1] / "scenarios" / "extremities_rigid_rod.yaml"
+
+
+def test_the_frame_hook_s_time_is_not_the_loop_s():
+    """A hook that takes 2 ms a step (a video's frame, a benchmark's baseline) is kept out of the loop's
+    wall time, which stays the sum of its parts."""
+    scenario = config.load(ROD, ["sim.duration_s=0.1", "sim.settle_s=0.02"])
+    result = runner.run(scenario, frame=lambda t, scene: time.sleep(0.002))
+    steps = len(result.timeseries)
+    assert steps == 50
+    assert result.hook_wall_s >= steps * 0.002
+    assert result.loop_wall_s == pytest.approx(sum(result.part_wall_s.values()), rel=0.02)
+    assert result.loop_wall_s < result.hook_wall_s  # 50 steps of the loop take well under 0.1 s here
+
+
+def test_the_baseline_steps_the_world_it_is_asked_to():
+    scenario = config.load(ROD)
+    baseline = runner.PhysicsBaseline(scenario)
+    try:
+        hand0 = baseline.scene.hand_raw
+        baseline.step(3)
+        baseline.step(2)
+        assert baseline.steps == 5 and baseline.wall_s > 0.0
+        assert baseline.scene.hand_raw != hand0  # the world moved on (the grasp settles)
+    finally:
+        baseline.close()
