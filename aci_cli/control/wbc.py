@@ -224,7 +224,7 @@ class WholeBodyController:
         self._no_constraints = np.zeros((0, n))  # daqp: only the box, as simple bounds
         self._sense = np.zeros(n, dtype=np.intc)
 
-        # pinocchio: the tool pose and Jacobian for callers (tool_pose, jacobian); not in step().
+        # pinocchio: an independent tool pose for callers (tool_pose, bench_wbc's); not in step().
         self._pin_model = kairos.load_pinocchio()
         self._pin_data = self._pin_model.createData()
         if not self._pin_model.existFrame(kairos.TOOL_FRAME):
@@ -279,14 +279,6 @@ class WholeBodyController:
         pin.framesForwardKinematics(self._pin_model, self._pin_data, q)
         T = self._pin_data.oMf[self._tool_id]
         return T.translation.copy(), T.rotation.copy()
-
-    def jacobian(self, q: np.ndarray) -> np.ndarray:
-        """World-aligned 6x9 tool Jacobian [linear; angular] at ``q`` (pinocchio, LOCAL_WORLD_ALIGNED)."""
-        q = self._check_q(q)
-        pin.computeJointJacobians(self._pin_model, self._pin_data, q)
-        return pin.getFrameJacobian(
-            self._pin_model, self._pin_data, self._tool_id, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
-        )
 
     def tool_state(
         self, q: np.ndarray, qd: np.ndarray
