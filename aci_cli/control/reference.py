@@ -125,7 +125,7 @@ class ReferenceGenerator:
         self.x_d_pos = x_d_pos + self.dt * xdot_d[:3]
         omega = xdot_d[3:]
         if zeta != 0.0 and omega.any():  # zeta = 0: omega is zero (Eq. 7), the rotation stays
-            self.x_d_rot = pin.exp3(self.dt * omega) @ x_d_rot
+            self.x_d_rot = pin.exp3(self.dt * omega).dot(x_d_rot)
         self._steps += 1
         if self._steps % _REPROJECT_EVERY == 0:
             self.x_d_rot = _project_to_so3(self.x_d_rot)

@@ -128,7 +128,7 @@ class TranslationWindow:
             self._sum_adm = self._buf_adm.sum(axis=0)
             self._sum_h = self._buf_h.sum(axis=0)
         s = self._sum_h
-        self.still = math.sqrt(float(s @ s)) * self.dt < self.rest_displacement_m
+        self.still = math.sqrt(s.dot(s)) * self.dt < self.rest_displacement_m
         return self.still
 
 

@@ -178,8 +178,8 @@ class Partner:
         turn = self.intention.turn
         if self._turned is None or self._turned[0] != turn:
             R = yaw_matrix(turn)
-            offset = R @ self._marker_offset0 if self._marker_offset0 is not None else np.zeros(3)
-            self._turned = (turn, offset, R @ self.f_load)
+            offset = R.dot(self._marker_offset0) if self._marker_offset0 is not None else np.zeros(3)
+            self._turned = (turn, offset, R.dot(self.f_load))
         return self._turned[1], self._turned[2]
 
     def release(self, then: str) -> None:
@@ -214,7 +214,7 @@ class Partner:
         if self._marker_offset0 is None:
             return 0.0
         d = robot_marker - human_marker - self._turned_with_torso()[0]
-        return math.sqrt(float(d @ d))
+        return math.sqrt(d.dot(d))
 
     def path_error(
         self, robot_marker: np.ndarray, human_marker: np.ndarray, hand_pos: np.ndarray | None = None
@@ -246,7 +246,7 @@ class Partner:
             return self._advance_released(dt)
         pos = self.hand_state()[0] if hand_pos is None else hand_pos
         lag = self._x_int - pos
-        hand_lag = math.sqrt(float(lag @ lag))
+        hand_lag = math.sqrt(lag.dot(lag))
         misaligned = 0.0 if self.intention.turning else self.object_misalignment(robot_marker, human_marker)
         if self._seen is None:
             self._seen = deque(maxlen=round(self.cfg.reaction_time_s / dt) + 1)

@@ -113,7 +113,7 @@ class ScriptedSource(MotionSource):
     def _arm(self, torso_yaw: float) -> np.ndarray:
         """The hand's offset from the torso in the world at ``torso_yaw`` (kept while the yaw holds)."""
         if torso_yaw != self._arm_yaw:
-            self._arm_yaw, self._arm_world = torso_yaw, yaw_matrix(torso_yaw) @ self.torso_to_hand
+            self._arm_yaw, self._arm_world = torso_yaw, yaw_matrix(torso_yaw).dot(self.torso_to_hand)
         return self._arm_world
 
     def at(self, tau: float) -> Intention:

@@ -140,12 +140,12 @@ class SanityMonitor:
               body_pos: np.ndarray) -> None:
         """Raise SimulationError when a bound is passed (see the class docstring)."""
         cfg = self.cfg
-        force_n = math.sqrt(float(force @ force))
+        force_n = math.sqrt(force.dot(force))
         if force_n > cfg.max_ft_force_n:
             raise SimulationError(
                 t, "ft_force", f"the force between tool and object reached {force_n:.0f} N, beyond any "
                 f"limit (safety.sanity.max_ft_force_n = {cfg.max_ft_force_n:g} N)")
-        speed = math.sqrt(float(v_tool @ v_tool))
+        speed = math.sqrt(v_tool.dot(v_tool))
         one_joint = float(np.max(np.linalg.norm(J_lin, axis=0) * self.qdot_max))
         if speed > cfg.tool_speed_margin * one_joint and speed > cfg.tool_speed_margin * (
             allowed := fastest_tool_speed(J_lin, self.qdot_max)

@@ -47,7 +47,7 @@ class FTSensor:
 
     def read(self, raw: np.ndarray, R_sensor: np.ndarray | None = None) -> np.ndarray:
         """The filtered, tared force (world frame) for the raw force ``raw`` (world frame)."""
-        offset = self.offset if R_sensor is None else R_sensor @ self.offset
+        offset = self.offset if R_sensor is None else R_sensor.dot(self.offset)
         if self.bias is not None:
             raw = raw + self.bias
         noisy = (

@@ -62,6 +62,6 @@ class AdaptiveBlend:
             self.alpha = 0.0  # force only (see the class docstring)
         else:
             d_adm, d_h = obs.v_adm_integral, obs.v_h_integral
-            disp_adm, disp_h = math.sqrt(float(d_adm @ d_adm)), math.sqrt(float(d_h @ d_h))
+            disp_adm, disp_h = math.sqrt(d_adm.dot(d_adm)), math.sqrt(d_h.dot(d_h))
             self.alpha = min(1.0, max(0.0, 1.0 - disp_adm / (disp_h + self.epsilon)))  # Eq. 4
         return obs.v_adm + self.alpha * obs.v_h, self.alpha  # Eq. 5

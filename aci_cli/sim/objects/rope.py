@@ -140,7 +140,7 @@ class RopeObject(SimObject):
         tool = np.array(tool)
         v_tool = v_com + np.cross(omega, tool - com)
         u = (hand - tool) / d
-        self.tension = max(0.0, self._k * (d - self._length) + self._c * float((v_hand - v_tool) @ u))
+        self.tension = max(0.0, self._k * (d - self._length) + self._c * float((v_hand - v_tool).dot(u)))
         self._pull = self.tension * u
         pb.applyExternalForce(body, link, self._pull.tolist(), tool.tolist(), pb.WORLD_FRAME,
                               physicsClientId=client)
