@@ -452,8 +452,8 @@ def test_unchecked_steps_are_the_same_steps():
 
 
 def test_tool_state_is_the_pinocchio_pose_and_J_qdot(controller):
-    """The sensing pass (MuJoCo's, in mink's configuration) gives the tool pose of pinocchio's URDF
-    model and the twist J qd; a step at the same q reuses it, a step at another q does not."""
+    """The sensing pass (MuJoCo's, in mink's configuration) gives the tool pose and Jacobian of
+    pinocchio's URDF model and the twist J qd; a step at the same q reuses it, a step at another q does not."""
     rng = np.random.default_rng(5)
     fresh = WholeBodyController(GAINS, DT)
     for _ in range(3):
@@ -465,6 +465,7 @@ def test_tool_state_is_the_pinocchio_pose_and_J_qdot(controller):
         np.testing.assert_allclose(pos, p, atol=1e-12)
         np.testing.assert_allclose(rot, R, atol=1e-12)
         np.testing.assert_allclose(np.concatenate([v, omega]), tool_jacobian(q) @ qd, atol=1e-12)
+        np.testing.assert_allclose(controller.tool_jacobian(q), tool_jacobian(q), atol=1e-12)
         x_d = (p + 0.01, R, rng.normal(scale=0.1, size=6))
         np.testing.assert_array_equal(controller.step(q, *x_d), fresh.step(q, *x_d))
         # A step at another q than the sensed one runs its own kinematics pass.

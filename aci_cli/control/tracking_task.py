@@ -8,6 +8,7 @@ import numpy.typing as npt
 import pinocchio as pin
 from mink import Configuration, Task
 from mink.exceptions import InvalidTarget, TargetNotSet, TaskDefinitionError
+from mink.tasks import Objective
 
 
 class TwistTrackingTask(Task):
@@ -117,7 +118,7 @@ class TwistTrackingTask(Task):
         rot = data.xmat[self.body_id].reshape(3, 3)
         e = self.last_pose_error
         np.subtract(self._pos_d, data.xpos[self.body_id], out=e[:3])
-        e[3:] = pin.log3(self._rot_d @ rot.T)
+        e[3:] = pin.log3(self._rot_d.dot(rot.T))
         return e
 
     def compute_error(self, configuration: Configuration) -> np.ndarray:
@@ -135,13 +136,21 @@ class TwistTrackingTask(Task):
         mujoco.mj_jacBody(configuration.model, configuration.data, jac[:3], jac[3:], self.body_id)
         return jac
 
-    def compute_qp_residual(self, configuration: Configuration) -> tuple[np.ndarray, np.ndarray, float]:
-        r"""mink's weighted residual :math:`(\sqrt{W_1} J, \sqrt{W_1}(-e), 0)` (this task has no LM term).
+    def compute_qp_objective(self, configuration: Configuration) -> Objective:
+        r"""The task's QP objective :math:`(H, c)`, :math:`H = (\sqrt{W_1} J)^T \sqrt{W_1} J`,
+        :math:`c = (\sqrt{W_1} e)^T \sqrt{W_1} J` (mink's ``Task`` arithmetic, without its allocations).
 
-        The weighted Jacobian is kept in :attr:`weighted_jacobian` (an internal buffer that the
-        next call overwrites): the whole-body controller projects its posture task into its
-        null space. The arithmetic is mink's ``Task._weighted_residual``, without its allocations.
+        The weighted Jacobian :math:`\sqrt{W_1} J` is kept in :attr:`weighted_jacobian` (an internal
+        buffer that the next call overwrites): the whole-body controller projects its posture task
+        into its null space.
         """
         error = self.compute_error(configuration)
-        np.multiply(self._cost_column, self.compute_jacobian(configuration), out=self.weighted_jacobian)
-        return self.weighted_jacobian, self.cost * (-self.gain * error), 0.0
+        jac = np.multiply(self._cost_column, self.compute_jacobian(configuration), out=self.weighted_jacobian)
+        weighted_error = self.cost * (-self.gain * error)
+        return Objective(jac.T.dot(jac), -weighted_error.dot(jac))
+
+    def compute_qp_residual(self, configuration: Configuration) -> None:
+        """None: mink adds :meth:`compute_qp_objective` to its damping as it is. (Its path for a residual
+        stacks the tasks' residuals and multiplies them out again: for one task, a copy and three more
+        numpy calls a step.)"""
+        return None

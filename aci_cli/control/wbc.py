@@ -95,15 +95,15 @@ def null_space_project(J: np.ndarray, v: np.ndarray, mu: float = 0.0) -> np.ndar
     """
     if mu < 0.0:
         raise ValueError(f"mu must be >= 0, got {mu}")
-    A = J @ J.T
+    A = J.dot(J.T)
     if mu > 0.0:
         A.flat[:: A.shape[0] + 1] += mu
-    _, y, info = dposv(A, J @ v)
+    _, y, info = dposv(A, J.dot(v))
     if info != 0:
         raise ValueError(
             f"J J^T + mu I is singular (J of shape {J.shape} lost rank, mu = {mu}): use mu > 0"
         )
-    return v - J.T @ y
+    return v - J.T.dot(y)
 
 
 def null_space_scale(qdot_1: np.ndarray, d: np.ndarray, lower: np.ndarray, upper: np.ndarray) -> float:
@@ -219,7 +219,10 @@ class WholeBodyController:
         self._tasks = [self._tracking]
         self._q_min, self._q_max, self._qdot_max = kairos.joint_limits()
         self._q_range = np.stack([self._q_min, self._q_max])  # rows: the box's lower and upper side
-        self._qdot_range = np.stack([-self._qdot_max, self._qdot_max])
+        # The velocity limits as floors and ceilings of both rows (whole-array ufuncs: no row views).
+        inf = np.full_like(self._qdot_max, np.inf)
+        self._qdot_floor = np.stack([-self._qdot_max, -inf])
+        self._qdot_ceiling = np.stack([inf, self._qdot_max])
         n, nb = kairos.N_JOINTS, kairos.N_BASE
         self._no_constraints = np.zeros((0, n))  # daqp: only the box, as simple bounds
         self._sense = np.zeros(n, dtype=np.intc)
@@ -243,6 +246,7 @@ class WholeBodyController:
         self.pose_error = np.zeros(6)
         self.qdot_primary = np.zeros(n)
         self._kinematics_at: bytes | None = None  # the q (its bytes) mink's configuration is at
+        self._J = np.zeros((6, n))  # the tool Jacobian at that q
 
     # --- kinematics ------------------------------------------------------------------------------
 
@@ -293,14 +297,23 @@ class WholeBodyController:
             q = self._check_q(q)
         self._update(q)
         data, body = self._configuration.data, self._tracking.body_id
-        twist = self._tracking.compute_jacobian(self._configuration) @ qd
+        twist = self._J.dot(qd)
         return data.xpos[body].copy(), data.xmat[body].reshape(3, 3).copy(), twist[:3], twist[3:]
 
+    def tool_jacobian(self, q: np.ndarray) -> np.ndarray:
+        """The tool Jacobian :math:`J` (6, n) at ``q``, [linear; angular], world axes, at the tool frame's
+        origin: the one the step uses (a copy), from the same kinematics pass as :meth:`tool_state`."""
+        if self.check_inputs:
+            q = self._check_q(q)
+        self._update(q)
+        return self._J.copy()
+
     def _update(self, q: np.ndarray) -> None:
-        """mink's configuration at ``q``: its kinematics, unless it is there already."""
+        """mink's configuration at ``q``: its kinematics and the tool Jacobian, unless it is there already."""
         at = q.tobytes()
         if at != self._kinematics_at:
             self._configuration.update(q)
+            self._J = self._tracking.compute_jacobian(self._configuration).copy()
             self._kinematics_at = at
 
     def velocity_bounds(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -315,8 +328,8 @@ class WholeBodyController:
     def _bounds(self, q: np.ndarray) -> np.ndarray:
         """:meth:`velocity_bounds` as the rows of one (2, n) array (half the numpy calls)."""
         bounds = (POSITION_LIMIT_GAIN / self.dt) * (self._q_range - q)
-        np.maximum(self._qdot_range[0], bounds[0], out=bounds[0])
-        np.minimum(self._qdot_range[1], bounds[1], out=bounds[1])
+        np.maximum(bounds, self._qdot_floor, out=bounds)
+        np.minimum(bounds, self._qdot_ceiling, out=bounds)
         return bounds
 
     # --- control ---------------------------------------------------------------------------------
@@ -344,7 +357,7 @@ class WholeBodyController:
         configuration = self._configuration
         self._update(q)  # the step's one kinematics pass (done already by tool_state at this q)
         self._tracking.set_reference(x_d_pos, x_d_rot, xdot_d, check=False)  # checked by the caller
-        J = self._tracking.compute_jacobian(configuration)
+        J = self._J
         w = manipulability(J[:, kairos.N_BASE :])
         k = damping_factor(w, g.damping_min, g.damping_max, g.manipulability_threshold)
         self.manipulability, self.damping_factor = w, k
