@@ -69,7 +69,7 @@ class ReleaseDetector:
             # W_h = W - W_r, the robot's share W_r = -f_tare,z
             self.partner_share_n = self.weight_n + float((tool_rot @ self.tare_sensor)[2])
         if hand_pos is not None:
-            d = math.dist(hand_pos, tool_pos)
+            d = math.dist(hand_pos.tolist(), tool_pos.tolist())  # on floats: math.dist iterates
             if self.d0 is None:
                 self.d0 = d
             outside = d < self.d0 - self.closer - cfg.distance_margin_m or d > self.d0 + self.farther + \
@@ -79,8 +79,9 @@ class ReleaseDetector:
                 return self._release(t, "distance", distance_m=d, start_distance_m=self.d0)
         share = self.partner_share_n
         if share >= cfg.min_partner_share_n:
-            raw = force + tool_rot @ self.tare_sensor
-            gap = math.sqrt(raw[0] ** 2 + raw[1] ** 2 + (raw[2] + self.weight_n) ** 2)
+            raw = force + tool_rot.dot(self.tare_sensor)
+            rx, ry, rz = raw.tolist()
+            gap = math.sqrt(rx**2 + ry**2 + (rz + self.weight_n) ** 2)
             self._weight_s = self._weight_s + self.dt if gap < cfg.weight_tolerance * share else 0.0
             if self._weight_s >= cfg.hold_s:
                 return self._release(t, "weight", force_n=math.sqrt(float(raw @ raw)), weight_n=self.weight_n)

@@ -161,12 +161,6 @@ class SimRobot:
         twist = pin.getFrameVelocity(model, data, self._tool_id, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED)
         return T.translation.copy(), T.rotation.copy(), twist.linear.copy(), twist.angular.copy()
 
-    def tool_jacobian(self, q: np.ndarray) -> np.ndarray:
-        """The tool's linear-velocity Jacobian (3, n) at ``q``, world axes."""
-        J = pin.computeFrameJacobian(self._pin_model, self._pin_data, q, self._tool_id,
-                                     pin.ReferenceFrame.LOCAL_WORLD_ALIGNED)
-        return J[:3]
-
     def attach_point(self) -> tuple[int, int, tuple, tuple]:
         """(body, link, com_position, com_orientation) of the link that carries the tool."""
         state = self.wrist_link_state()

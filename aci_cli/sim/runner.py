@@ -90,14 +90,15 @@ def _settle(scene: Scene, steps: int) -> tuple[np.ndarray, np.ndarray]:
     return np.mean(raw, axis=0), np.mean(arm, axis=0)
 
 
-def _check(t: float, scene: Scene, sanity: SanityMonitor, raw: np.ndarray) -> None:
+def _check(t: float, scene: Scene, wbc: WholeBodyController, sanity: SanityMonitor, raw: np.ndarray) -> None:
     robot, obj = scene.robot, scene.object
     q, qd = robot.joint_state()
-    hand, _, hand_v, _ = scene.partner.hand_state()
+    hand, _, hand_v, _ = scene.partner.hand_state(scene.hand_raw)
     bodies = obj.positions()
     check_believable(t, q, qd, hand, hand_v, bodies)
-    v_tool = robot.tool_state(q, qd)[2]
-    sanity.check(t, v_tool, robot.tool_jacobian(q), raw, np.array(scene.hand_raw[2]), bodies)
+    # The kinematics pass of the next step, which senses this same state: it reuses it.
+    v_tool = wbc.tool_state(q, qd)[2]
+    sanity.check(t, v_tool, wbc.tool_jacobian(q)[:3], raw, np.array(scene.hand_raw[2]), bodies)
 
 
 def run(
@@ -202,7 +203,7 @@ def _loop(
         controller_s += laps.lap("wbc")
 
         # safety and act
-        qdot = safety.step(t, qdot, math.sqrt(float(raw @ raw)))
+        qdot = safety.step(t, qdot, math.sqrt(raw.dot(raw)))
         if safety.stopped:
             interface.reset(tool_pos, tool_rot)  # resume from where the stop held the tool
             if not robot.braked:
@@ -236,7 +237,7 @@ def _loop(
         laps.lap("physics")
         if k % CHECK_EVERY == 0:
             try:
-                _check(t, scene, sanity, raw)
+                _check(t, scene, wbc, sanity, raw)
             except SimulationError as exc:
                 failure = str(exc)
                 events.add(t, "failure", message=failure, what=exc.what)
