@@ -453,7 +453,8 @@ def test_unchecked_steps_are_the_same_steps():
 
 def test_tool_state_is_the_pinocchio_pose_and_J_qdot(controller):
     """The sensing pass (MuJoCo's, in mink's configuration) gives the tool pose and Jacobian of
-    pinocchio's URDF model and the twist J qd; a step at the same q reuses it, a step at another q does not."""
+    pinocchio's URDF model and the twist J qd; a step at the same q reuses it, a step at another q
+    does not."""
     rng = np.random.default_rng(5)
     fresh = WholeBodyController(GAINS, DT)
     for _ in range(3):
