@@ -15,8 +15,9 @@ $(STAMP): pyproject.toml
 demo: $(STAMP)
 	$(BIN)/aci demo
 
+# The suite on every core (pytest-xdist), a file per worker: a module's shared runs are simulated once.
 test: $(STAMP)
-	$(BIN)/python -m pytest -q
+	$(BIN)/python -m pytest -q -n auto --dist loadfile
 
 # Every shipped scenario (the top level of scenarios/) against its expect: section (the paper's outcomes).
 check: $(STAMP)
