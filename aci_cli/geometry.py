@@ -43,8 +43,11 @@ def pose_matrix(pos: npt.ArrayLike, rot: npt.ArrayLike) -> np.ndarray:
 def rotation_vector(rotation: npt.ArrayLike) -> np.ndarray:
     r""":math:`\log_3`: the axis-angle vector (angle in [0, pi]) of a rotation matrix (3, 3) or of a
     unit quaternion given as (x, y, z, w), PyBullet's order (pinocchio's ``log3``)."""
-    r = np.asarray(rotation, dtype=float)
-    return pin.log3(pin.Quaternion(r) if r.shape == (4,) else r)
+    if len(rotation) == 4:  # type: ignore[arg-type]
+        # From its four floats: no array is built (the bag's springs call this at the physics rate).
+        x, y, z, w = rotation  # type: ignore[misc]
+        return pin.log3(pin.Quaternion(float(w), float(x), float(y), float(z)))
+    return pin.log3(np.asarray(rotation, dtype=float))
 
 
 def quat_z_to(direction: npt.ArrayLike) -> tuple[float, float, float, float]:

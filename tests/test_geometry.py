@@ -42,6 +42,13 @@ def test_rotation_vector_of_a_matrix_and_of_its_quaternion_agree():
     np.testing.assert_allclose(rotation_vector(np.eye(3)), np.zeros(3))
 
 
+def test_rotation_vector_of_a_quaternion_is_the_same_from_a_tuple_a_list_and_an_array():
+    quat = pb.getQuaternionFromAxisAngle([0.2, -0.5, 0.84], 2.9)
+    expected = pin.log3(pin.Quaternion(np.array(quat)))
+    for given in (quat, list(quat), np.array(quat)):
+        assert np.array_equal(rotation_vector(given), expected)
+
+
 @pytest.mark.parametrize("direction", [[1.0, 0.0, 0.0], [0.3, -0.4, 0.5], [0.0, 0.0, 2.0], [0.0, 0.0, -1.0]])
 def test_quat_z_to_takes_z_onto_the_direction(direction):
     q = quat_z_to(direction)

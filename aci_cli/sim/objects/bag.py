@@ -153,11 +153,12 @@ class BagObject(SimObject):
                 physicsClientId=client,
             )
         section = cfg.section_ratios
-        self._joint_k = {j: cfg.bend_stiffness_nm_rad * section for j in BEND_JOINTS}
-        self._joint_c = {j: cfg.bend_damping_nms_rad * section for j in BEND_JOINTS}
+        # Per spring joint, its (kappa, c) per axis as floats: the springs' arithmetic runs on floats.
+        springs = dict.fromkeys(BEND_JOINTS, (cfg.bend_stiffness_nm_rad, cfg.bend_damping_nms_rad))
         if cfg.partner_grip is not None:
-            self._joint_k[HAND_LINK] = cfg.partner_grip.rot_stiffness_nm_rad * section
-            self._joint_c[HAND_LINK] = cfg.partner_grip.rot_damping_nms_rad * section
+            springs[HAND_LINK] = (cfg.partner_grip.rot_stiffness_nm_rad, cfg.partner_grip.rot_damping_nms_rad)
+        self._joint_kc = [tuple(zip((kappa * section).tolist(), (c * section).tolist(), strict=True))
+                          for kappa, c in (springs[j] for j in self._spring_joints)]
         self._grasp_k = tuple((cfg.grasp.rot_stiffness_nm_rad * section).tolist())
         self._grasp_c = tuple((cfg.grasp.rot_damping_nms_rad * section).tolist())
 
@@ -166,7 +167,7 @@ class BagObject(SimObject):
         self._wrist = Hand(client, self.robot_body, self.robot_link)  # reads the link's CoM state
         # The grasp frame: the bag's end pose at build time, fixed in the wrist link's CoM frame.
         self._grasp_local = relative_frame(com_pos, com_orn, tool_pos.tolist(), orn)
-        self._force = np.zeros(3)
+        self._force = (0.0, 0.0, 0.0)  # -F of the last physics step
 
     # --- state ---------------------------------------------------------------------------------
 
@@ -200,8 +201,9 @@ class BagObject(SimObject):
         # simulation state: per joint, they cost more than the springs' arithmetic).
         states = pb.getJointStatesMultiDof(self.body, self._sprung_joints, physicsClientId=client)
         forces = [
-            (-self._joint_k[j] * rotation_vector(quat) - self._joint_c[j] * np.asarray(omega)).tolist()
-            for j, (quat, omega, *_) in zip(self._spring_joints, states, strict=False)
+            [-k * theta - c * w
+             for (k, c), theta, w in zip(kc, rotation_vector(quat).tolist(), omega, strict=True)]
+            for kc, (quat, omega, *_) in zip(self._joint_kc, states, strict=False)
         ]
         (s,), (s_dot,) = states[-1][:2]
         forces.append([-cfg.compression_stiffness_n_m * min(s, 0.0) - cfg.compression_damping_n_s_m * s_dot])
@@ -234,12 +236,12 @@ class BagObject(SimObject):
                                  (self.robot_body, self.robot_link, reaction_f, reaction_t)):
             pb.applyExternalForce(body, link, f, p_end, pb.WORLD_FRAME, physicsClientId=client)
             pb.applyExternalTorque(body, link, t, pb.WORLD_FRAME, physicsClientId=client)
-        self._force = np.array(reaction_f)
+        self._force = reaction_f
 
     # --- SimObject -------------------------------------------------------------------------------
 
     def force_on_tool(self) -> np.ndarray:
-        return self._force.copy()
+        return np.array(self._force)
 
     def markers(self, hand_raw: tuple | None = None) -> tuple[np.ndarray, np.ndarray]:
         # The partner's hand is the far end (a link whose frame is its centre of mass).
