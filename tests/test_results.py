@@ -158,6 +158,29 @@ def test_metrics_are_required_for_a_run_that_did_not_fail(tmp_path, scenario):
         results.write_run(tmp_path, scenario, make_result(), None, figure=False)
 
 
+_RNG = np.random.default_rng(0)
+
+
+@pytest.mark.parametrize(
+    "frame",
+    [
+        pd.DataFrame({"a": [np.nan, 1.0, -0.0, 1e-30], "b": [np.inf, -np.inf, np.nan, 2.0 / 3.0],
+                      "n": [1, 2, -3, 0], "u": np.arange(4, dtype=np.uint8)}),
+        pd.DataFrame({"x": _RNG.normal(size=50) * 1e-12, "y": _RNG.normal(size=50) * 1e12}),
+        pd.DataFrame({"x": [np.nan, np.nan], "y": [np.nan, 0.5]}),
+        pd.DataFrame({"a": [], "b": []}),
+        pd.DataFrame({"x": [np.nan]}),  # one column: pandas's own path
+        pd.DataFrame({"s": ["a,b", "c"], "x": [1.0, 2.0]}),  # text: pandas's own path
+        pd.DataFrame({"flag": [True, False], "x": [1.0, np.nan]}),
+        pd.DataFrame({"a b": [1.0], "c,d": [2.0]}),  # names pandas quotes
+    ],
+)
+def test_write_csv_writes_the_text_pandas_writes(tmp_path, frame):
+    frame.to_csv(tmp_path / "pandas.csv", index=False, float_format=results.CSV_FLOAT_FORMAT)
+    results.write_csv(frame, tmp_path / "ours.csv")
+    assert (tmp_path / "ours.csv").read_bytes() == (tmp_path / "pandas.csv").read_bytes()
+
+
 def test_to_jsonable():
     data = {"a": np.array([1.0, np.inf]), "b": (np.bool_(True), None), "c": Path("/x"), 1: math.nan}
     assert results.to_jsonable(data) == {"a": [1.0, None], "b": [True, None], "c": "/x", "1": None}

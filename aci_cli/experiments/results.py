@@ -23,6 +23,7 @@ import json
 import math
 import os
 import platform
+import re
 import shlex
 import subprocess
 import sys
@@ -34,6 +35,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+import pandas as pd
 import yaml
 
 from .. import __version__, config
@@ -63,6 +65,24 @@ PACKAGES = ("pybullet", "pin", "mink", "mujoco", "numpy", "pandas", "qpsolvers",
 
 # Enough digits for SI quantities at 1 kHz over hours, without 17-digit reprs tripling the size.
 CSV_FLOAT_FORMAT = "%.9g"
+_NAN_FIELD = re.compile(r"(?<![^,\r\n])nan(?![^,\r\n])")  # "nan" as a whole field
+
+
+def write_csv(frame: pd.DataFrame, path: str | Path) -> None:
+    """``frame.to_csv(path, index=False, float_format=CSV_FLOAT_FORMAT)``: the same text, faster for a
+    frame of numbers only (a run's time series): pandas formats each value through a Python call,
+    here one ``%`` formats a row. Any other frame (text, booleans, one column) goes to pandas."""
+    kinds = [dtype.kind for dtype in frame.dtypes]
+    if len(kinds) < 2 or any(kind not in "fiu" for kind in kinds):
+        frame.to_csv(path, index=False, float_format=CSV_FLOAT_FORMAT)
+        return
+    row = ",".join(CSV_FLOAT_FORMAT if kind == "f" else "%d" for kind in kinds) + os.linesep
+    columns = [frame.iloc[:, i].tolist() for i in range(len(kinds))]
+    body = "".join([row % values for values in zip(*columns, strict=True)])
+    if "f" in kinds:
+        body = _NAN_FIELD.sub("", body)  # pandas writes NaN as an empty field
+    with open(path, "w", newline="") as fh:
+        fh.write(frame.head(0).to_csv(index=False, lineterminator=os.linesep) + body)
 
 
 def package_versions() -> dict[str, str | None]:
@@ -178,8 +198,8 @@ def write_run(
         (out / stale).unlink(missing_ok=True)
 
     write_scenario(out / SCENARIO, scenario, run_meta(scenario, command))
-    result.timeseries.to_csv(out / TIMESERIES, index=False, float_format=CSV_FLOAT_FORMAT)
-    result.mocap.to_csv(out / MOCAP, index=False, float_format=CSV_FLOAT_FORMAT)
+    write_csv(result.timeseries, out / TIMESERIES)
+    write_csv(result.mocap, out / MOCAP)
     (out / EVENTS).write_text(json.dumps(to_jsonable(result.events), indent=2, allow_nan=False) + "\n")
 
     if figure:

@@ -239,10 +239,10 @@ def run_sweep(
         else:
             rows.append(sweep_row(r, results.stored(outcome.metrics), outcome.failure))
     table = pd.DataFrame(rows)
-    table.to_csv(out / SWEEP_CSV, index=False, float_format=results.CSV_FLOAT_FORMAT)
+    results.write_csv(table, out / SWEEP_CSV)
     keys, names = list(plan.sweep.grid), list(plan.sweep.controllers)
     stats = stats_table(table, keys, names)
-    stats.to_csv(out / STATS, index=False, float_format=results.CSV_FLOAT_FORMAT)
+    results.write_csv(stats, out / STATS)
     figures = _figures(stats, keys, names, out / PLOTS)
     from ..analysis.sweep_report import write_report
 

@@ -117,7 +117,7 @@ def _run(plan: StudyPlan, out: Path, executor: Executor, progress: bool, command
     (out / STUDY_FILE).write_text(yaml.safe_dump(
         {config.STUDY_KEY: plan.study.model_dump(mode="json"), "scenario": plan.base}, sort_keys=False))
     subjects = pd.DataFrame([s.row() for s in plan.subjects])
-    subjects.to_csv(out / SUBJECTS, index=False, float_format=results.CSV_FLOAT_FORMAT)
+    results.write_csv(subjects, out / SUBJECTS)
 
     run_dirs = [out / trial.run_dir for trial in plan.trials]
     todo = [(d, sc) for d, sc in zip(run_dirs, plan.scenarios, strict=True) if not results.is_done(d, sc)]
@@ -139,9 +139,9 @@ def _run(plan: StudyPlan, out: Path, executor: Executor, progress: bool, command
             metrics = results.stored(outcome.metrics)
             rows.append(trial_row(trial, plan.labels, metrics, outcome.failure, limit))
     table = trials_table(rows)
-    table.to_csv(out / TRIALS, index=False, float_format=results.CSV_FLOAT_FORMAT)
+    results.write_csv(table, out / TRIALS)
     stats = stats_table(table, plan.study.controllers, plan.labels)
-    stats.to_csv(out / STATS, index=False, float_format=results.CSV_FLOAT_FORMAT)
+    results.write_csv(stats, out / STATS)
     _figures(stats, plan.study.controllers, out / PLOTS)
     return StudyOutcome(out, plan.study.controllers, subjects, table, stats, ran=len(todo_jobs),
                         resumed=resumed)
