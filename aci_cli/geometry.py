@@ -7,6 +7,7 @@ simulator) and ``sim`` use the same helpers.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 
 import numpy as np
 import numpy.typing as npt
@@ -40,12 +41,12 @@ def pose_matrix(pos: npt.ArrayLike, rot: npt.ArrayLike) -> np.ndarray:
     return T
 
 
-def rotation_vector(rotation: npt.ArrayLike) -> np.ndarray:
+def rotation_vector(rotation: Sequence[float] | Sequence[Sequence[float]] | np.ndarray) -> np.ndarray:
     r""":math:`\log_3`: the axis-angle vector (angle in [0, pi]) of a rotation matrix (3, 3) or of a
     unit quaternion given as (x, y, z, w), PyBullet's order (pinocchio's ``log3``)."""
-    if len(rotation) == 4:  # type: ignore[arg-type]
+    if len(rotation) == 4:
         # From its four floats: no array is built (the bag's springs call this at the physics rate).
-        x, y, z, w = rotation  # type: ignore[misc]
+        x, y, z, w = rotation
         return pin.log3(pin.Quaternion(float(w), float(x), float(y), float(z)))
     return pin.log3(np.asarray(rotation, dtype=float))
 
