@@ -14,6 +14,7 @@ from conftest import alarms
 from aci_cli.analysis.metrics import compute_metrics
 from aci_cli.config import load
 from aci_cli.sim.runner import run
+from aci_cli.sim.scene import Scene
 
 SCENARIOS = Path(__file__).resolve().parents[1] / "scenarios"
 
@@ -79,16 +80,31 @@ def test_rope_aci_completes_as_teleop():
     assert m["alpha_mean"] > 0.8
 
 
-def test_a_nearly_taut_rope_is_followed_when_pulled_and_not_when_pushed():
+def test_a_nearly_taut_rope_is_followed_when_pulled_and_never_pushes():
     """Admittance with 2 cm of slack: the partner's pull along x reaches the robot through the taut
-    rope, which hardly stretches; walking back, the rope goes slack and pushes nothing."""
+    rope, which hardly stretches. Walking back, the rope slackens: it loses the sagging tension the
+    F/T was tared with, which reads as a pull back (a catenary of this rope loses ~0.5 N over the
+    13 cm walked), but it never pushes: the reading stays above minus that tension, and the robot
+    follows it only as the admittance follows that much force."""
     sc = load(SCENARIOS / "extremities_rope.yaml", ["controller.kind=admittance", "object.slack_m=0.02"])
+    scene = Scene(sc)  # the rope's tension at the tare, as the run's settling leaves it
+    try:
+        for _ in range(round(sc.sim.settle_s * sc.sim.control_hz)):
+            scene.robot.command(np.zeros(len(scene.robot.joints)))
+            scene.step_physics()
+        tension_x = scene.object.force_on_tool()[0]
+    finally:
+        scene.close()
+    assert tension_x > 0.3  # a sagging rope pulls the tool towards the partner
     result = run(sc)
     assert result.failure is None, result.failure
-    ends = [e["name"] for e in result.events if e["kind"] == "segment_end"]
-    assert ends == ["x_forward"]  # pulled: followed
-    assert any(e["kind"] == "partner_gave_up" for e in result.events)  # pushed back: not
+    starts = {e["name"]: e["t"] for e in result.events if e["kind"] == "segment_start"}
+    ends = {e["name"]: e["t"] for e in result.events if e["kind"] == "segment_end"}
+    assert "x_forward" in ends  # pulled: followed
     ts = result.timeseries
+    back = ts[(ts["t"] >= starts["x_back"]) & (ts["t"] <= ends.get("x_back", ts["t"].iloc[-1]))]
+    assert back["f_x"].min() > -tension_x  # never a push: at most the tared tension lost
+    assert back["v_ee_x"].min() > -tension_x / sc.controller.admittance.damping[0]
     grasps = ts[["robot_marker_x", "robot_marker_y", "robot_marker_z"]].to_numpy() - ts[
         ["human_marker_x", "human_marker_y", "human_marker_z"]
     ].to_numpy()

@@ -118,3 +118,28 @@ def test_a_brake_pushed_beyond_its_clutch_slips_and_does_not_spring_back():
         qs = _push_wrist(world, robot, [0.0, 0.0, 0.0], 300)  # the push stops: it stays where it slipped to
         assert np.abs(qs[-1] - qs[0]).max() < 5e-3  # it comes to rest ...
         assert np.abs(qs[-1] - held).max() > 0.05  # ... and not back where the brakes engaged
+
+
+@pytest.mark.parametrize("floating", [True, False])
+def test_a_base_on_the_ground_leaves_the_solver_one_iteration_unless_it_floats(floating):
+    """The planar base cannot move along the ground's normal: a contact of its chassis with the ground
+    is a row of no effective mass, whose 0/0 residual ends Bullet's iterations after the first one.
+    ``float_above`` removes that contact, and the solver iterates again."""
+    with World(1000.0) as world:
+        robot = SimRobot(world.client, default_configuration())
+        if floating:
+            robot.float_above(world.ground)
+        pb.setPhysicsEngineParameter(reportSolverAnalytics=1, physicsClientId=world.client)
+        iterations, contacts = [], 0
+        for k in range(100):
+            robot.command(np.full(9, 0.2 * np.sin(0.05 * k)))
+            robot.servo(world.dt)
+            islands = pb.stepSimulation(physicsClientId=world.client)
+            iterations += [island["numIterationsUsed"] for island in islands]
+            contacts += len(pb.getContactPoints(robot.body, world.ground, physicsClientId=world.client))
+        if floating:
+            assert contacts == 0
+            assert min(iterations) > 1
+        else:
+            assert contacts > 0  # the chassis rests on the ground: the case float_above is for
+            assert max(iterations) == 1

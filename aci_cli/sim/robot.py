@@ -11,7 +11,7 @@ import numpy as np
 import pinocchio as pin
 import pybullet as pb
 
-from ..robot.kairos import ARM_JOINTS, JOINTS, TOOL_FRAME, load_pinocchio
+from ..robot.kairos import ARM_JOINTS, JOINTS, N_BASE, TOOL_FRAME, load_pinocchio
 from ..robot.pybullet_loader import load_pybullet
 
 POSITION_GAIN = 0.3  # PyBullet's joint servo, on the integral of the commanded velocity
@@ -73,6 +73,13 @@ class SimRobot:
         self._gains = ([POSITION_GAIN] * n, [VELOCITY_GAIN] * n)
         self.command(np.zeros(n))
         self.servo(0.0)
+
+    def float_above(self, ground: int) -> None:
+        """No contact between the base and ``ground``: the planar joints carry the base, which cannot move
+        along the ground's normal. Such a contact row has no effective mass; Bullet's solver takes its
+        0/0 for a residual that ends its iterations after the first one, for every body in the island."""
+        for link in range(-1, N_BASE):
+            pb.setCollisionFilterPair(self.body, ground, link, -1, 0, physicsClientId=self.client)
 
     def command(self, qdot: np.ndarray, q: np.ndarray | None = None) -> None:
         """Hold ``qdot`` until the next call (ignored while braked); ``q`` is the joint state if already

@@ -30,6 +30,7 @@ class Scene:
                            constraint_cfm=scenario.object.constraint_cfm)
         client = self.world.client
         self.robot = SimRobot(client, default_configuration(), scenario.safety.brake_torque_factor)
+        self.robot.float_above(self.world.ground)
         tool_pos, tool_rot, _, _ = self.robot.tool_state()
         hand_pos0, torso_yaw0 = partner_start(tool_pos, tool_rot, scenario.object.grasp_distance_m)
         torso_pos0 = hand_pos0 - yaw_matrix(torso_yaw0) @ np.array(scenario.human.torso_to_hand_m)
