@@ -13,7 +13,7 @@ from conftest import alarms
 
 from aci_cli.analysis.metrics import compute_metrics
 from aci_cli.config import load
-from aci_cli.sim.runner import run
+from aci_cli.sim.runner import _settle, run
 from aci_cli.sim.scene import Scene
 
 SCENARIOS = Path(__file__).resolve().parents[1] / "scenarios"
@@ -87,12 +87,9 @@ def test_a_nearly_taut_rope_is_followed_when_pulled_and_never_pushes():
     13 cm walked), but it never pushes: the reading stays above minus that tension, and the robot
     follows it only as the admittance follows that much force."""
     sc = load(SCENARIOS / "extremities_rope.yaml", ["controller.kind=admittance", "object.slack_m=0.02"])
-    scene = Scene(sc)  # the rope's tension at the tare, as the run's settling leaves it
+    scene = Scene(sc)  # the rope's tension at the tare: the run's own settling, the force it tares
     try:
-        for _ in range(round(sc.sim.settle_s * sc.sim.control_hz)):
-            scene.robot.command(np.zeros(len(scene.robot.joints)))
-            scene.step_physics()
-        tension_x = scene.object.force_on_tool()[0]
+        tension_x = _settle(scene, round(sc.sim.settle_s * sc.sim.control_hz))[0][0]
     finally:
         scene.close()
     assert tension_x > 0.3  # a sagging rope pulls the tool towards the partner
